@@ -108,7 +108,7 @@ TEST_CASE("run_pipeline on 4 threads at once gives the sequential results bit fo
 }
 
 TEST_CASE("image decoding on 4 threads at once, failures included, gives the same results", "[threads][io]") {
-    // stb_image keeps its failure reason in a thread_local (image/load_stb.cpp): a message must
+    // stb_image keeps its failure reason in a thread_local (io/load_stb.cpp): a message must
     // never come from another thread's call.
     std::vector<std::uint8_t> png;
     ccm::Image img = disc_rgb(20, 10);

@@ -2,7 +2,7 @@
 // small angles (CCM paper, Forsythe–Kurlin–Fitzgibbon, ISVC 2016 / JEI 2017, Algorithm 3; the
 // rules of docs/pslg.md#what-the-paper-says, redesigned so that every guarantee below holds).
 //
-// The method (details in src/pslg/pslg_build.cpp): the border rectangle is G's first four edges.
+// The method (details in src/pslg/pslg.cpp): the border rectangle is G's first four edges.
 // Segments are inserted one by one, longest first (index tie-break). Before a segment S goes in,
 // its ends are joined to G: extended along S to the nearest edge it almost meets (T-junction),
 // or, with a dangling end of G, both moved along their lines to the lines' intersection

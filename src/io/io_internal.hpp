@@ -1,5 +1,5 @@
 // io/io_internal.hpp — checksums shared by the PNG encoder (io/png.cpp) and the container checks
-// the loader runs before stb_image (image/load_check.cpp). Private: not installed, not public API.
+// the loader runs before stb_image (io/load_check.cpp). Private: not installed, not public API.
 // SPDX-License-Identifier: MIT
 #pragma once
 
@@ -56,7 +56,7 @@ void zlib_compress(const std::uint8_t* data, std::size_t size, std::vector<std::
 
 namespace ccm::detail {
 
-/// Inflates a zlib stream with stb_image's decoder (defined in image/load_stb.cpp, where stb
+/// Inflates a zlib stream with stb_image's decoder (defined in io/load_stb.cpp, where stb
 /// lives): an independent check of zlib_compress for the tests. False on corrupt data or when
 /// the output would exceed `max_size` bytes.
 bool zlib_decompress(const std::uint8_t* data, std::size_t size, std::size_t max_size, std::vector<std::uint8_t>& out);

@@ -1,5 +1,5 @@
 // merge/merge_error.cpp — the error objective of the convex merge (ccm/error_mesh.hpp,
-// docs/error-mesh.md): the half-edge merger of Algorithm 4 (paper §3, merge_mesh.cpp,
+// docs/error-mesh.md): the half-edge merger of Algorithm 4 (paper §3, merge.cpp,
 // merge_passes.cpp) with its edge order replaced by the increase of the reconstruction error RE
 // (Definition 1) that removing the edge causes, cheapest first.
 //

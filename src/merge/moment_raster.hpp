@@ -1,6 +1,6 @@
 // merge/moment_raster.hpp — exact moments Σa, Σa·I_c, Σa·I_c² of a polygon over an image, where
 // a = Area(pixel ∩ polygon) (the coverage of the CCM paper's Definition 1), for the error
-// objective (ccm/error_mesh.hpp). The polygon is rasterised exactly (raster/rasterize.cpp); whole
+// objective (ccm/error_mesh.hpp). The polygon is rasterised exactly (coverage/rasterize.cpp); whole
 // interior runs of a row are summed from per-row prefix sums, so a polygon costs O(perimeter in
 // pixels), not O(area). Private to src/merge.
 //
@@ -8,7 +8,7 @@
 #pragma once
 
 #include "ccm/core.hpp"
-#include "raster/raster_internal.hpp"
+#include "coverage/coverage_internal.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,6 +1,6 @@
 // pslg/pslg_insert.cpp — inserting one segment into the growing graph G: the T-, L- and vertex
 // plans for its ends, reverse T-junctions, clean crossings, cuts within r, revocation, commit.
-// The overall method and why it keeps the guarantees: see pslg_build.cpp and ccm/pslg.hpp
+// The overall method and why it keeps the guarantees: see pslg.cpp and ccm/pslg.hpp
 // (CCM Algorithm 3; docs/pslg.md).
 //
 // SPDX-License-Identifier: MIT

@@ -22,7 +22,7 @@
 // - clang: `#pragma STDC FP_CONTRACT OFF` at file scope holds until the end of the translation
 //   unit. clang honours it under its default (-ffp-contract=on) and -ffp-contract=off, but NOT
 //   under -ffp-contract=fast, which contracts across statements ignoring every pragma. The exact
-//   predicates are written to stay exact even then (geometry/predicates.cpp); bit-identical
+//   predicates are written to stay exact even then (predicates/predicates.cpp); bit-identical
 //   constructions under clang -ffp-contract=fast are not promised (docs/determinism.md).
 //
 // The CMake build also passes -ffp-contract=off; correctness does not need it.

@@ -1,6 +1,6 @@
-// mesh/mesh_internal.hpp — the triangle-based working structure shared by triangulate and refine:
+// triangulation/triangulation_internal.hpp — the triangle-based working structure shared by triangulate and refine:
 // point location by walking, 1→3 insertion, edge split, Lawson flips (exact predicates only).
-// Private to src/mesh. Ghost triangles (one vertex = kGhost, "at infinity") close the convex hull
+// Private to src/triangulation. Ghost triangles (one vertex = kGhost, "at infinity") close the convex hull
 // while triangulating, as in the textbook incremental algorithm; refine works without them (the
 // boundary is kNoIndex and always constrained).
 // SPDX-License-Identifier: MIT

@@ -1,4 +1,4 @@
-// pslg/pslg_build.cpp — segment refinement, CCM Algorithm 3 (Forsythe–Kurlin–Fitzgibbon; rules
+// pslg/pslg.cpp — segment refinement, CCM Algorithm 3 (Forsythe–Kurlin–Fitzgibbon; rules
 // of docs/pslg.md#what-the-paper-says), redesigned as incremental insertion into a graph that only
 // grows, so that the guarantees of ccm/pslg.hpp hold by construction.
 //

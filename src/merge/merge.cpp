@@ -1,4 +1,4 @@
-// merge/merge_mesh.cpp — the half-edge structure of the convex merge (paper Algorithm 4,
+// merge/merge.cpp — the half-edge structure of the convex merge (paper Algorithm 4,
 // docs/merge.md): building it from a TriMesh, its elementary
 // operations (edge deletion, degree-2 vertex removal, journal rollback), the output as a
 // PolygonMesh, and the public entry point merge_convex.

@@ -1,11 +1,11 @@
-// image/load_check.cpp — container-level validation of PNG (PNG spec, ISO/IEC 15948 sections
+// io/load_check.cpp — container-level validation of PNG (PNG spec, ISO/IEC 15948 sections
 // 5.2-5.6 and 11.2.2), JPEG (ITU-T T.81 annex B, marker segments; B.2.4.2, Huffman tables) and
 // Radiance HDR (Greg Ward's RGBE format, "Real Pixels", Graphics Gems II; run-length scanlines)
-// data before decoding; see image/load_internal.hpp for why.
+// data before decoding; see io/load_internal.hpp for why.
 // SPDX-License-Identifier: MIT
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
-#include "image/load_internal.hpp"
+#include "io/load_internal.hpp"
 
 #include "io/io_internal.hpp"
 

@@ -1,4 +1,4 @@
-// mesh/triangulate.cpp — constrained Delaunay triangulation of a (possibly unclean) PSLG.
+// triangulation/triangulation.cpp — constrained Delaunay triangulation of a (possibly unclean) PSLG.
 //
 // 1. Merge exactly equal vertices (sort by coordinates with an index tie-break).
 // 2. Delaunay triangulation by incremental insertion in Hilbert-curve order with a walking point
@@ -18,7 +18,7 @@
 
 #include "ccm/triangulation.hpp"
 
-#include "mesh/mesh_internal.hpp"
+#include "triangulation/triangulation_internal.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// raster/coverage.cpp — compute_coverage: validates a polygon mesh, rasterises every face exactly
+// coverage/coverage.cpp — compute_coverage: validates a polygon mesh, rasterises every face exactly
 // (rasterize.cpp) and assembles the pixel-major sparse matrix a_pj of Definition 1 (CCM paper,
 // ISVC 2016; docs/coverage.md), checking that the faces tile the image rectangle.
 //
@@ -9,7 +9,7 @@
 #include "ccm/io.hpp"
 
 #include "ccm/predicates.hpp"
-#include "raster/raster_internal.hpp"
+#include "coverage/coverage_internal.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
-// image/load_internal.hpp — the structural checks the loader runs on PNG and JPEG bytes before
-// handing them to stb_image (image/load_check.cpp). Private to src/image.
+// io/load_internal.hpp — the structural checks the loader runs on PNG and JPEG bytes before
+// handing them to stb_image (io/load_check.cpp). Private to src/io.
 // SPDX-License-Identifier: MIT
 #pragma once
 

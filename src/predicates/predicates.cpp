@@ -1,4 +1,4 @@
-// geometry/predicates.cpp — adaptive exact orient2d and incircle (ccm/predicates.hpp).
+// predicates/predicates.cpp — adaptive exact orient2d and incircle (ccm/predicates.hpp).
 //
 // Written for ccm from J. R. Shewchuk, "Adaptive Precision Floating-Point Arithmetic and Fast
 // Robust Geometric Predicates", Discrete & Computational Geometry 18 (1997): §2 (error-free

@@ -1,4 +1,4 @@
-// fit/colors.cpp — least-squares face colours of Definition 1 (CCM paper, ISVC 2016;
+// colors/colors.cpp — least-squares face colours of Definition 1 (CCM paper, ISVC 2016;
 // docs/colors.md#least-squares): sparse normal equations, preconditioned conjugate gradients
 // (Jacobi, then symmetric Gauss–Seidel if needed) from the area-weighted means, and the
 // reconstruction error evaluated directly. Written for ccm.

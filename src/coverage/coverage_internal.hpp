@@ -1,4 +1,4 @@
-// raster/raster_internal.hpp — the exact polygon rasteriser behind coverage.hpp (private).
+// coverage/coverage_internal.hpp — the exact polygon rasteriser behind coverage.hpp (private).
 //
 // Signed-area accumulation (docs/coverage.md#signed-area-accumulation): each directed edge is cut
 // at pixel rows

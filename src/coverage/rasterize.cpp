@@ -1,6 +1,6 @@
-// raster/rasterize.cpp — exact area of a polygon inside every pixel by signed-area accumulation
+// coverage/rasterize.cpp — exact area of a polygon inside every pixel by signed-area accumulation
 // (docs/coverage.md#signed-area-accumulation; the "exact coverage" idea of font rasterisers). See
-// raster_internal.hpp for the formulas. Written for ccm.
+// coverage_internal.hpp for the formulas. Written for ccm.
 //
 // Numerics. The polygon is translated by the integer corner (ox, oy) of its bounding box first:
 // for coordinates ≥ 0 that subtraction is exact, and every later product involves numbers of
@@ -16,7 +16,7 @@
 // SPDX-License-Identifier: MIT
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
-#include "raster/raster_internal.hpp"
+#include "coverage/coverage_internal.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// image/load_stb.cpp — load_image / load_image_from_memory (ccm/io.hpp, "Reading images") on top
+// io/load_stb.cpp — load_image / load_image_from_memory (ccm/io.hpp, "Reading images") on top
 // of stb_image 2.27 with three security patches (third_party/stb/PROVENANCE.txt). The ONLY translation unit that defines
 // STB_IMAGE_IMPLEMENTATION.
 //
@@ -19,14 +19,14 @@
 //   header (stbi_info_from_memory, plus our own PNG/JPEG container walk) before decoding.
 // - STBI_MALLOC is calloc: where stb_image 2.27 meets a truncated TGA it leaves the missing pixels
 //   unwritten; zeroed memory makes that output deterministic instead of uninitialised.
-// - Binary PGM/PPM bypass stb (image/load_pnm.cpp): 2.27 byte-swaps 16-bit samples and does not
+// - Binary PGM/PPM bypass stb (io/load_pnm.cpp): 2.27 byte-swaps 16-bit samples and does not
 //   notice truncation there. Every input starting with "P5"/"P6" goes there, so stb's PNM reader
 //   is compiled out (STBI_NO_PNM).
 // - Formats: the ones ccm promises (ccm/io.hpp, `ccm convert --help`, `ccm lsd --help`, the
 //   extensions `ccm run` takes): PNG, JPEG, BMP, TGA, GIF, PSD, HDR. Softimage PIC is promised
 //   nowhere and is compiled out (STBI_NO_PIC): less decoder code reachable from untrusted bytes.
 //   HDR, PSD and GIF stay, because they are promised.
-// - Before stb sees the data, image/load_check.cpp walks the PNG, JPEG and HDR structure
+// - Before stb sees the data, io/load_check.cpp walks the PNG, JPEG and HDR structure
 //   (truncation, corrupt Huffman tables, zero-length HDR runs); the stb patches are a second line.
 //
 // SPDX-License-Identifier: MIT
@@ -34,7 +34,7 @@
 
 #include "ccm/io.hpp"
 
-#include "image/load_internal.hpp"
+#include "io/load_internal.hpp"
 #include "io/io_internal.hpp"
 
 #include <climits>
@@ -54,7 +54,7 @@
 #define STBI_REALLOC(p, size) std::realloc(p, size)
 #define STBI_FREE(p) std::free(p)
 
-#include "image/stb_image_quiet.hpp"
+#include "io/stb_image_quiet.hpp"
 
 namespace ccm {
 

@@ -1,10 +1,10 @@
-// image/load_pnm.cpp — a decoder for binary PGM ("P5") and PPM ("P6") after the Netpbm format
-// specification (netpbm.sourceforge.net/doc/pgm.html, ppm.html); see image/load_internal.hpp
+// io/load_pnm.cpp — a decoder for binary PGM ("P5") and PPM ("P6") after the Netpbm format
+// specification (netpbm.sourceforge.net/doc/pgm.html, ppm.html); see io/load_internal.hpp
 // for why it replaces stb_image's for these two formats.
 // SPDX-License-Identifier: MIT
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
-#include "image/load_internal.hpp"
+#include "io/load_internal.hpp"
 
 #include <cstring>
 

@@ -1,4 +1,4 @@
-// mesh/refine.cpp — Delaunay refinement to a minimum angle and a maximum area.
+// triangulation/refine.cpp — Delaunay refinement to a minimum angle and a maximum area.
 //
 // Follows Ruppert (1995) and Shewchuk (2002, "Delaunay refinement algorithms for triangular mesh
 // generation", CGTA 22) as described in docs/triangulation.md#delaunay-refinement:
@@ -22,7 +22,7 @@
 
 #include "ccm/triangulation.hpp"
 
-#include "mesh/mesh_internal.hpp"
+#include "triangulation/triangulation_internal.hpp"
 
 #include <algorithm>
 #include <cmath>

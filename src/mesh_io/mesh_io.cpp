@@ -1,4 +1,4 @@
-// meshio/mesh_io.cpp — OFF read/write and GeoJSON write of polygon meshes (mesh_io.hpp).
+// mesh_io/mesh_io.cpp — OFF read/write and GeoJSON write of polygon meshes (mesh_io.hpp).
 // Locale-independent: numbers are parsed with std::from_chars and written with format_double.
 // Written for ccm.
 //

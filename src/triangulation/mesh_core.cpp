@@ -1,11 +1,11 @@
-// mesh/mesh_core.cpp — point location, insertion, edge split and Lawson flips on the shared
-// triangle structure (mesh_internal.hpp). Textbook incremental (constrained) Delaunay machinery
+// triangulation/mesh_core.cpp — point location, insertion, edge split and Lawson flips on the shared
+// triangle structure (triangulation_internal.hpp). Textbook incremental (constrained) Delaunay machinery
 // (Lawson 1977; Guibas–Stolfi's ghost-triangle view of the hull); every decision is an exact
 // orient2d / incircle sign (Shewchuk 1997).
 // SPDX-License-Identifier: MIT
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
-#include "mesh/mesh_internal.hpp"
+#include "triangulation/triangulation_internal.hpp"
 
 namespace ccm::mesh_detail {
 
