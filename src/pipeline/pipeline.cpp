@@ -189,10 +189,14 @@ Status run_pipeline(const ImageView& image, const PipelineOptions& options, Pipe
 
     // Gray image: LSD's input and the reference for the gray nRMS (the authors' program reads the
     // image as 8-bit gray).
+    // A one-channel image is its own gray image (to_gray would copy it sample for sample): no
+    // copy, one byte per pixel less for the whole run.
     Image gray;
-    st = to_gray(image, gray);
-    if (!st) return stage_error("gray", st);
-    const ImageView gray_view = gray.view();
+    if (image.channels != 1) {
+        st = to_gray(image, gray);
+        if (!st) return stage_error("gray", st);
+    }
+    const ImageView gray_view = image.channels == 1 ? image : gray.view();
 
     // 1. LSD.
     Clock::time_point t0 = Clock::now();
