@@ -248,6 +248,21 @@ TEST_CASE("zlib stream round trips, including long runs of deferred matches", "[
                 CHECK((z[0] * 256 + z[1]) % 31 == 0);
             }
         }
+    // The fast level with a row candidate at every kind of distance: none, 1, a short row, the
+    // largest the window allows, one past it (ignored), and longer than the data.
+    for (const std::size_t row : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{32768},
+                                  std::size_t{32769}, std::size_t{2000000}}) {
+        ccm::detail::DeflateOptions o;
+        o.fast = true;
+        o.row_distance = row;
+        for (const std::vector<std::uint8_t>* input : {&staircases, &empty, &one, &zeros, &noise}) {
+            std::vector<std::uint8_t> z, back;
+            ccm::detail::zlib_compress(input->data(), input->size(), z, o);
+            INFO("fast, row distance " << row << " size " << input->size());
+            REQUIRE(ccm::detail::zlib_decompress(z.data(), z.size(), input->size(), back));
+            REQUIRE(back == *input);
+        }
+    }
     // Known checksums: RFC 1950 / PNG examples.
     const std::string wiki = "Wikipedia";
     CHECK(ccm::detail::adler32(reinterpret_cast<const std::uint8_t*>(wiki.data()), wiki.size()) == 0x11E60398u);

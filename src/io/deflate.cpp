@@ -501,9 +501,14 @@ private:
 // its first and last kFastInsert positions enter the table: they are the ones the next matches
 // usually continue from (a run, a repeated row), and long runs of a flat reconstruction would
 // otherwise cost a table store per byte. Writes every block, the final one included.
+// One candidate rather than the four newest per hash, and a second one at `row_distance` back
+// (the same place in the PNG row above): measured on the renders and overlays of the 13 photos
+// and on the photos themselves, 1.4-2x the speed (eveningglow's overlay 36 -> 59 MB/s, its
+// photo 36 -> 67 MB/s, thread CPU time on a busy machine) for files 1-4 % larger, 7 % on
+// brick's render (tests/bench/png_vs_zlib: mean 1.05x zlib -6, brick's render 1.22x).
+// Skipping ahead over long literal runs (LZ4's fast mode) gained nothing measurable here.
 constexpr int kFastHashBits = 16;
 constexpr std::size_t kFastInsert = 8;
-constexpr std::size_t kFastWays = 4;  // candidates kept per hash, newest first
 // Positions are stored 32-bit relative to `base`; past 2^31 bytes the table restarts empty.
 constexpr std::size_t kFastRebase = std::size_t{1} << 31;
 
@@ -518,49 +523,55 @@ inline std::uint32_t load32(const std::uint8_t* p) {
 }
 inline std::uint32_t fast_hash(std::uint32_t v) { return (v * 0x9E3779B1u) >> (32 - kFastHashBits); }
 
+// Length of the common prefix of a and b, at most max_len: eight bytes at a time while they
+// agree, then bytewise (endian-neutral).
+inline int common_length(const std::uint8_t* a, const std::uint8_t* b, int start, int max_len) {
+    int n = start;
+    while (n + 8 <= max_len) {
+        std::uint64_t x, y;
+        std::memcpy(&x, a + n, 8);
+        std::memcpy(&y, b + n, 8);
+        if (x != y) break;
+        n += 8;
+    }
+    while (n < max_len && a[n] == b[n]) ++n;
+    return n;
+}
+
 void compress_fast(const std::uint8_t* data, std::size_t size, BitWriter& w, const Codes& fixed, bool dynamic,
-                   Symbol* symbols) {
+                   std::size_t row_distance, Symbol* symbols) {
+    if (row_distance > static_cast<std::size_t>(kWindow)) row_distance = 0;
     constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
-    std::vector<std::uint32_t> table(kFastWays << kFastHashBits, kEmpty);
+    std::vector<std::uint32_t> table(std::size_t{1} << kFastHashBits, kEmpty);
     std::size_t base = 0, count = 0, block_start = 0, i = 0;
     const auto insert = [&](std::size_t p) {
-        if (p + 4 > size) return;
-        std::uint32_t* bucket = &table[kFastWays * fast_hash(load32(data + p))];
-        for (std::size_t way = kFastWays - 1; way > 0; --way) bucket[way] = bucket[way - 1];
-        bucket[0] = static_cast<std::uint32_t>(p - base);
+        if (p + 4 <= size) table[fast_hash(load32(data + p))] = static_cast<std::uint32_t>(p - base);
     };
     while (i < size) {
         int len = 0;
         std::size_t dist = 0;
         if (i + 4 <= size) {
             const std::uint32_t v = load32(data + i);
-            std::uint32_t* bucket = &table[kFastWays * fast_hash(v)];
-            const std::uint8_t* cur = data + i;
+            std::uint32_t& slot = table[fast_hash(v)];
+            const std::uint32_t cand = slot;
+            slot = static_cast<std::uint32_t>(i - base);
             const int max_len = static_cast<int>(std::min<std::size_t>(kMaxMatch, size - i));
-            for (std::size_t way = 0; way < kFastWays; ++way) {
-                const std::uint32_t cand = bucket[way];
-                if (cand == kEmpty) break;
-                const std::size_t d = i - base - cand;
-                if (d > static_cast<std::size_t>(kWindow)) break;  // older ways are further still
+            if (cand != kEmpty) {
+                dist = i - base - cand;
                 const std::uint8_t* c = data + base + cand;
-                if (load32(c) != v || (len > 0 && c[len] != cur[len])) continue;
-                int n = 4;
-                while (n + 8 <= max_len) {
-                    std::uint64_t x, y;
-                    std::memcpy(&x, c + n, 8);
-                    std::memcpy(&y, cur + n, 8);
-                    if (x != y) break;
-                    n += 8;
-                }
-                while (n < max_len && c[n] == cur[n]) ++n;
-                if (n > len) {
-                    len = n;
-                    dist = d;
-                    if (n == max_len) break;
+                if (dist <= static_cast<std::size_t>(kWindow) && load32(c) == v)
+                    len = common_length(c, data + i, 4, max_len);
+            }
+            if (row_distance != 0 && i >= row_distance && row_distance != dist && len < max_len) {
+                const std::uint8_t* c = data + i - row_distance;
+                if (load32(c) == v && (len == 0 || c[len] == data[i + len])) {
+                    const int n = common_length(c, data + i, 4, max_len);
+                    if (n > len) {
+                        len = n;
+                        dist = row_distance;
+                    }
                 }
             }
-            for (std::size_t way = kFastWays - 1; way > 0; --way) bucket[way] = bucket[way - 1];
-            bucket[0] = static_cast<std::uint32_t>(i - base);
         }
         if (len >= 4) {
             symbols[count++] = Symbol{static_cast<std::uint16_t>(len), static_cast<std::uint16_t>(dist)};
@@ -602,7 +613,7 @@ void zlib_compress(const std::uint8_t* data, std::size_t size, std::vector<std::
     std::vector<Symbol> symbol_buffer(kBlockSymbols + 2);
     Symbol* const symbols = symbol_buffer.data();
     if (options.fast) {
-        compress_fast(data, size, w, fixed, options.dynamic_huffman, symbols);
+        compress_fast(data, size, w, fixed, options.dynamic_huffman, options.row_distance, symbols);
         w.finish();
         const std::uint32_t adler = adler32(data, size);
         for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(adler >> shift));

@@ -37,6 +37,10 @@ struct DeflateOptions {
     bool fast = false;
     /// PNG row filters (io/png.cpp) are chosen from the scores of every this-many-th pixel.
     int filter_sample_step = 1;
+    /// The fast level also tries the match this many bytes back (0: none). The PNG encoder
+    /// gives its filtered scanline length: the same place in the row above, where a picture of
+    /// flat faces repeats itself more often than any single hash candidate finds.
+    std::size_t row_distance = 0;
 };
 
 /// The compressor settings of PNG level 1..9 (ccm/io.hpp, PngOptions::level): 1 is `fast`,

@@ -219,7 +219,9 @@ Status detail::encode_png_with(const ImageView& image, const DeflateOptions& opt
 
     std::vector<std::uint8_t> zlib;
     zlib.reserve(filtered_size / 2 + 64);
-    detail::zlib_compress(filtered.get(), filtered_size, zlib, options);
+    DeflateOptions deflate = options;
+    deflate.row_distance = row_bytes + 1;
+    detail::zlib_compress(filtered.get(), filtered_size, zlib, deflate);
     filtered.reset();  // released before `out` grows: a smaller peak
 
     static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
