@@ -136,7 +136,10 @@ public:
     }
 
 private:
-    void grow() { out_.resize(std::max<std::size_t>(2 * out_.size(), pos_ + (std::size_t{1} << 16))); }
+    // By an eighth (at least 64 KiB): resize writes zeros into what it adds, so growing by
+    // doubling made up to twice the stream resident; the vector's capacity still grows
+    // geometrically, so the reallocations stay amortised.
+    void grow() { out_.resize(pos_ + std::max<std::size_t>(std::size_t{1} << 16, pos_ / 8)); }
     std::vector<std::uint8_t>& out_;
     std::size_t pos_;
     std::uint64_t buffer_ = 0;

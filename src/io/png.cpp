@@ -37,6 +37,25 @@ void write_chunk(std::vector<std::uint8_t>& out, const char type[4], const std::
     put_be32(out, detail::crc32(out.data() + type_at, size + 4));
 }
 
+// out[at, end) is a zlib stream: frames it in place as IDAT chunks of kIdatChunk bytes (the last
+// one shorter), each with its length, type and CRC (section 5.3). The chunks are moved into
+// place from the last one back, so no byte is overwritten before it has moved.
+void split_into_idat_chunks(std::vector<std::uint8_t>& out, std::size_t at) {
+    const std::size_t size = out.size() - at;
+    const std::size_t chunks = (size + kIdatChunk - 1) / kIdatChunk;
+    out.resize(out.size() + 12 * chunks);
+    for (std::size_t k = chunks; k-- > 0;) {
+        const std::size_t from = at + k * kIdatChunk;
+        const std::size_t n = std::min(kIdatChunk, size - k * kIdatChunk);
+        std::uint8_t* chunk = out.data() + at + k * (kIdatChunk + 12);
+        std::memmove(chunk + 8, out.data() + from, n);
+        for (int i = 0; i < 4; ++i) chunk[i] = static_cast<std::uint8_t>(n >> (24 - 8 * i));
+        std::memcpy(chunk + 4, "IDAT", 4);
+        const std::uint32_t crc = detail::crc32(chunk + 4, n + 4);
+        for (int i = 0; i < 4; ++i) chunk[8 + n + i] = static_cast<std::uint8_t>(crc >> (24 - 8 * i));
+    }
+}
+
 // Paeth predictor (section 9.4), in the form with the three distances written out.
 // Both choices are computed and then selected, so the compiler can vectorise the row loops.
 inline int paeth(int a, int b, int c) {
@@ -217,15 +236,10 @@ Status detail::encode_png_with(const ImageView& image, const DeflateOptions& opt
         up.swap(raw);
     }
 
-    std::vector<std::uint8_t> zlib;
-    zlib.reserve(filtered_size / 2 + 64);
-    DeflateOptions deflate = options;
-    deflate.row_distance = row_bytes + 1;
-    detail::zlib_compress(filtered.get(), filtered_size, zlib, deflate);
-    filtered.reset();  // released before `out` grows: a smaller peak
-
     static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-    out.reserve(zlib.size() + 64 + 12 * (zlib.size() / kIdatChunk + 1));
+    // Room for a stream of half the raw size with its chunk framing: enough for most pictures
+    // (untouched capacity costs no memory), so neither the stream nor the framing reallocates.
+    out.reserve(filtered_size / 2 + 64 + 12 * (filtered_size / 2 / kIdatChunk + 2));
     out.insert(out.end(), kSignature, kSignature + 8);
     std::uint8_t ihdr[13];
     for (int i = 0; i < 4; ++i) {
@@ -239,10 +253,15 @@ Status detail::encode_png_with(const ImageView& image, const DeflateOptions& opt
     ihdr[11] = 0;  // adaptive filtering
     ihdr[12] = 0;  // no interlace
     write_chunk(out, "IHDR", ihdr, sizeof ihdr);
-    for (std::size_t at = 0; at < zlib.size(); at += kIdatChunk) {
-        const std::size_t n = zlib.size() - at < kIdatChunk ? zlib.size() - at : kIdatChunk;
-        write_chunk(out, "IDAT", zlib.data() + at, n);
-    }
+
+    // The zlib stream goes straight after IHDR and is then cut into IDAT chunks in place, so
+    // the file is never held twice (a smaller peak).
+    DeflateOptions deflate = options;
+    deflate.row_distance = row_bytes + 1;
+    const std::size_t zlib_at = out.size();
+    detail::zlib_compress(filtered.get(), filtered_size, out, deflate);
+    filtered.reset();
+    split_into_idat_chunks(out, zlib_at);
     write_chunk(out, "IEND", nullptr, 0);
     return Status::success();
 }
