@@ -2,13 +2,20 @@
 // encoder (median of repeats) and its speed in MB/s of raw samples, PNG size against raw samples
 // and against the original file, and PGM encode time. Times are CPU time of the thread (the
 // machine may be shared; the encoder is single-threaded), so MB/s is what one core does.
-// Usage: bench_io [--level L] [FILE ...] (default level: kDefaultPngLevel; default files:
+// With --mesh MESH.off (e.g. the .off of a `ccm run`) it also times render_svg on that mesh
+// (gray colours from the face index) and prints the SVG's MB/s of text.
+// Usage: bench_io [--level L] [--mesh MESH.off] [FILE ...] (default level: kDefaultPngLevel; default files:
 // CCM_SHARED_DIR/images, the photos camera.png, chelsea.png, coffee.png, graffiti.png,
 // eveningglow.jpg; give the PNGs of a `ccm run` to measure what it writes). Prints a Markdown
 // table. Build with -O3 -DNDEBUG for figures worth quoting.
 // SPDX-License-Identifier: MIT
 #include "bench/bench_support.hpp"
 #include "ccm/io.hpp"
+#include "ccm/mesh_io.hpp"
+#include "ccm/render.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 #include <cstdio>
 #include <cstdlib>
@@ -18,9 +25,39 @@
 int main(int argc, char** argv) {
     std::vector<std::string> files;
     int level = ccm::kDefaultPngLevel;
+    std::string mesh_path;
     for (int i = 1; i < argc; ++i) {
         if (std::string(argv[i]) == "--level" && i + 1 < argc) level = std::atoi(argv[++i]);
+        else if (std::string(argv[i]) == "--mesh" && i + 1 < argc) mesh_path = argv[++i];
         else files.emplace_back(argv[i]);
+    }
+    if (!mesh_path.empty()) {
+        ccm::PolygonMesh mesh;
+        std::string text;
+        ccm::Status s = ccm::load_off(mesh_path, mesh);
+        if (!s) {
+            std::fprintf(stderr, "%s\n", s.message.c_str());
+            return 1;
+        }
+        double w = 1, h = 1;  // the image's size: the mesh tiles it from (0, 0)
+        for (const ccm::Vec2& v : mesh.vertices) {
+            w = std::max(w, v.x);
+            h = std::max(h, v.y);
+        }
+        std::vector<double> colors(mesh.faces.size());
+        for (std::size_t f = 0; f < colors.size(); ++f) colors[f] = static_cast<double>((f * 37) % 256);
+        const double ms = ccm::bench::median_thread_cpu_ms(5, [&] {
+            s = ccm::render_svg(mesh, static_cast<std::int32_t>(std::ceil(w)), static_cast<std::int32_t>(std::ceil(h)),
+                                colors, 1, ccm::SvgOptions{}, text);
+        });
+        if (!s) {
+            std::fprintf(stderr, "%s\n", s.message.c_str());
+            return 1;
+        }
+        std::printf("SVG of %s: %zu faces, %zu bytes in %.1f ms (thread CPU): %.1f MB/s\n\n",
+                    ccm::bench::base_name(mesh_path).c_str(), mesh.faces.size(), text.size(), ms,
+                    static_cast<double>(text.size()) / 1e3 / ms);
+        if (files.empty()) return 0;
     }
     if (files.empty()) {
 #ifdef CCM_SHARED_DIR
