@@ -165,6 +165,39 @@ TEST_CASE("PNG round trip of larger random and structured images (multi-block de
     }
 }
 
+TEST_CASE("PNG of several IDAT chunks: each at most 1 MiB with its length and CRC right", "[io][png]") {
+    // Random samples do not compress: about 3.3 MB of zlib stream, framed in place into 1 MiB
+    // IDAT chunks (io/png.cpp); stb does not check CRCs, so they are checked here.
+    const ccm::Image noisy = make_image(1100, 1000, 3, ccm::SampleType::u8, Content::random, 4242);
+    for (const int level : {1, 6}) {
+        std::vector<std::uint8_t> png;
+        REQUIRE(ccm::encode_png(noisy.view(), level, png).ok());
+        require_same(decode(png), noisy);
+        const auto be32 = [&](std::size_t at) {
+            return (std::uint32_t{png[at]} << 24) | (std::uint32_t{png[at + 1]} << 16) |
+                   (std::uint32_t{png[at + 2]} << 8) | png[at + 3];
+        };
+        std::size_t at = 8, idat_chunks = 0, full_chunks = 0;
+        std::string last;
+        while (at + 12 <= png.size()) {
+            const std::uint32_t n = be32(at);
+            REQUIRE(at + 12 + n <= png.size());
+            last.assign(reinterpret_cast<const char*>(png.data() + at + 4), 4);
+            CHECK(be32(at + 8 + n) == ccm::detail::crc32(png.data() + at + 4, n + 4));
+            if (last == "IDAT") {
+                ++idat_chunks;
+                CHECK(n <= (1u << 20));
+                if (n == (1u << 20)) ++full_chunks;
+            }
+            at += 12 + n;
+        }
+        CHECK(at == png.size());
+        CHECK(last == "IEND");
+        CHECK(idat_chunks >= 3);
+        CHECK(full_chunks == idat_chunks - 1);  // every chunk but the last is full
+    }
+}
+
 TEST_CASE("PNG round trips under every compressor setting (LZ77 and block edge cases)", "[io][png][deflate]") {
     // Settings from "one candidate, no lazy matching" to "everything", and content that makes
     // long runs of deferred matches, matches across block boundaries and all-literal blocks.
