@@ -1,19 +1,64 @@
 // tests/bench/bench_io.cpp — image I/O figures: decode time (stb_image), PNG encode time of our
-// encoder (median of repeats), PNG size against raw samples and against the original file, and
-// PGM encode time. Usage: bench_io [DIR_OR_FILE ...] (default: CCM_SHARED_DIR/images, the photos
-// camera.png, chelsea.png, coffee.png, graffiti.png, eveningglow.jpg). Prints a Markdown table.
-// Build with -O3 -DNDEBUG for figures worth quoting.
+// encoder (median of repeats) and its speed in MB/s of raw samples, PNG size against raw samples
+// and against the original file, and PGM encode time. Times are CPU time of the thread (the
+// machine may be shared; the encoder is single-threaded), so MB/s is what one core does.
+// With --mesh MESH.off (e.g. the .off of a `ccm run`) it also times render_svg on that mesh
+// (gray colours from the face index) and prints the SVG's MB/s of text.
+// Usage: bench_io [--level L] [--mesh MESH.off] [FILE ...] (default level: kDefaultPngLevel; default files:
+// CCM_SHARED_DIR/images, the photos camera.png, chelsea.png, coffee.png, graffiti.png,
+// eveningglow.jpg; give the PNGs of a `ccm run` to measure what it writes). Prints a Markdown
+// table. Build with -O3 -DNDEBUG for figures worth quoting.
 // SPDX-License-Identifier: MIT
 #include "bench/bench_support.hpp"
 #include "ccm/io.hpp"
+#include "ccm/mesh_io.hpp"
+#include "ccm/render.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
 int main(int argc, char** argv) {
     std::vector<std::string> files;
-    for (int i = 1; i < argc; ++i) files.emplace_back(argv[i]);
+    int level = ccm::kDefaultPngLevel;
+    std::string mesh_path;
+    for (int i = 1; i < argc; ++i) {
+        if (std::string(argv[i]) == "--level" && i + 1 < argc) level = std::atoi(argv[++i]);
+        else if (std::string(argv[i]) == "--mesh" && i + 1 < argc) mesh_path = argv[++i];
+        else files.emplace_back(argv[i]);
+    }
+    if (!mesh_path.empty()) {
+        ccm::PolygonMesh mesh;
+        std::string text;
+        ccm::Status s = ccm::load_off(mesh_path, mesh);
+        if (!s) {
+            std::fprintf(stderr, "%s\n", s.message.c_str());
+            return 1;
+        }
+        double w = 1, h = 1;  // the image's size: the mesh tiles it from (0, 0)
+        for (const ccm::Vec2& v : mesh.vertices) {
+            w = std::max(w, v.x);
+            h = std::max(h, v.y);
+        }
+        std::vector<double> colors(mesh.faces.size());
+        for (std::size_t f = 0; f < colors.size(); ++f) colors[f] = static_cast<double>((f * 37) % 256);
+        const double ms = ccm::bench::median_thread_cpu_ms(5, [&] {
+            s = ccm::render_svg(mesh, static_cast<std::int32_t>(std::ceil(w)), static_cast<std::int32_t>(std::ceil(h)),
+                                colors, 1, ccm::SvgOptions{}, text);
+        });
+        if (!s) {
+            std::fprintf(stderr, "%s\n", s.message.c_str());
+            return 1;
+        }
+        std::printf("SVG of %s: %zu faces, %zu bytes in %.1f ms (thread CPU): %.1f MB/s\n\n",
+                    ccm::bench::base_name(mesh_path).c_str(), mesh.faces.size(), text.size(), ms,
+                    static_cast<double>(text.size()) / 1e3 / ms);
+        if (files.empty()) return 0;
+    }
     if (files.empty()) {
 #ifdef CCM_SHARED_DIR
         const std::string dir = std::string(CCM_SHARED_DIR) + "/images/";
@@ -23,6 +68,7 @@ int main(int argc, char** argv) {
         for (const char* name : {"camera.png", "chelsea.png", "coffee.png", "graffiti.png", "eveningglow.jpg"})
             files.push_back(dir + name);
     }
+    std::printf("PNG level %d, thread CPU time\n\n", level);
     std::printf("| image | size | decode ms | PNG encode ms | MB/s | raw bytes | PNG bytes | PNG/raw | PNG/original | PGM/PPM encode ms |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (const std::string& path : files) {
@@ -34,14 +80,14 @@ int main(int argc, char** argv) {
         }
         ccm::Image img;
         const int repeats = file.size() > 400000 ? 3 : 7;
-        const double decode = ccm::bench::median_wall_ms(repeats, [&] { s = ccm::load_image_from_memory(file.data(), file.size(), img); });
+        const double decode = ccm::bench::median_thread_cpu_ms(repeats, [&] { s = ccm::load_image_from_memory(file.data(), file.size(), img); });
         if (!s) {
             std::fprintf(stderr, "%s\n", s.message.c_str());
             continue;
         }
         std::vector<std::uint8_t> png, pnm;
-        const double encode = ccm::bench::median_wall_ms(repeats, [&] { (void)ccm::encode_png(img.view(), png); });
-        const double pnm_ms = ccm::bench::median_wall_ms(repeats, [&] { (void)ccm::encode_pnm(img.view(), pnm); });
+        const double encode = ccm::bench::median_thread_cpu_ms(repeats, [&] { (void)ccm::encode_png(img.view(), level, png); });
+        const double pnm_ms = ccm::bench::median_thread_cpu_ms(repeats, [&] { (void)ccm::encode_pnm(img.view(), pnm); });
         ccm::Image back;
         const bool exact = ccm::load_image_from_memory(png.data(), png.size(), back).ok() && back.bytes == img.bytes;
         const double raw = static_cast<double>(img.bytes.size());
