@@ -128,7 +128,7 @@ TEST_CASE("ccm tri: hostile files give an error naming file and line, and write 
         CHECK(!exists(dir + "/" + c.name + ".1.node"));
         CHECK(!exists(dir + "/" + c.name + ".1.ele"));
     }
-    // Missing file, unknown switch, bad -a / -S, -r, .poly without -p.
+    // Missing file, unknown switch, bad -a / -S, -r without its .ele, .poly without -p.
     CHECK(run_command(ccm("-p " + shell_quote(dir + "/missing.poly")), true).exit_code == 1);
     auto r = run_command(ccm("-pX " + shell_quote(dir + "/empty.poly")), true);
     CHECK(r.exit_code == 2);
@@ -137,7 +137,7 @@ TEST_CASE("ccm tri: hostile files give an error naming file and line, and write 
     // a zero or negative area is a usage error.
     CHECK(run_command(ccm("-pa0 " + shell_quote(dir + "/empty.poly")), true).exit_code == 2);
     CHECK(run_command(ccm("-pS " + shell_quote(dir + "/empty.poly")), true).exit_code == 2);
-    CHECK(run_command(ccm("-pr " + shell_quote(dir + "/empty.poly")), true).exit_code == 2);
+    CHECK(run_command(ccm("-pr " + shell_quote(dir + "/empty.poly")), true).exit_code == 1);  // -r: no empty.ele
     CHECK(run_command(ccm("-q99 " + shell_quote(dir + "/empty.node")), true).exit_code == 2);
     CHECK(run_command(ccm(shell_quote(dir + "/empty.poly")), true).exit_code == 2);
 }

@@ -110,6 +110,13 @@ enum class Encroachment {
 struct RefineOptions {
     double min_angle_deg = 20.0;  ///< Triangle's -q: no angle below this (except at small input angles); 0..60
     double max_area_px2 = 0.0;    ///< Triangle's -a: no triangle larger than this; 0 = no bound
+    /// A varying area bound besides max_area_px2 (Triangle's -a without a number: regional
+    /// constraints or a .area file): max_area_of_triangle(max_area_context, a, b, c) is the
+    /// largest area allowed for the triangle with corners a, b, c (counterclockwise), <= 0 for
+    /// none. Called whenever a triangle is classified, so it must give the same answer for the
+    /// same triangle. A plain function and context keep the options trivially copyable. Null: none.
+    double (*max_area_of_triangle)(void* context, Vec2 a, Vec2 b, Vec2 c) = nullptr;
+    void* max_area_context = nullptr;
     /// Steiner-point budget; 0 = automatic (20 × the mesh's vertices + 10^4).
     std::size_t max_steiner_points = 0;
     /// Triangles whose shortest edge or smallest altitude is below this are left alone;

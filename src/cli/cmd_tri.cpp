@@ -1,5 +1,5 @@
 // cli/cmd_tri.cpp — `ccm tri`: constrained Delaunay triangulation and quality refinement with
-// Triangle's command-line syntax (the subset p q[deg] a[area] A c z e n S<n> Q V, switches glued into
+// Triangle's command-line syntax (the subset p r q[deg] a[area] A c z e n S<n> Q V, switches glued into
 // one word as in `-pq30a5`), reading .node/.poly and writing .1.node/.1.ele (.1.edge, .1.neigh,
 // .1.poly when asked) in Triangle's formats and numbering. Unknown switches are an error.
 // SPDX-License-Identifier: MIT
@@ -8,6 +8,7 @@
 #include "cli/cli.hpp"
 #include "cli/tri_carry.hpp"
 #include "cli/tri_files.hpp"
+#include "cli/tri_previous_mesh.hpp"
 
 #include "ccm/io.hpp"
 #include "ccm/triangulation.hpp"
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,10 +37,14 @@ const char* const kHelpTri =
     "\n"
     "switches (glued after one '-', or separate; numbers follow their letter directly):\n"
     "  p        read a .poly file; triangles outside the segments and in holes are removed\n"
+    "  r        refine an earlier mesh: read FILE.node and FILE.ele (with -p also FILE.poly for\n"
+    "           segments, with -a and no number FILE.area: one maximum area per triangle); its\n"
+    "           boundary edges act as segments (see docs/tri.md for what differs from Triangle)\n"
     "  q[deg]   quality: no angle smaller than deg degrees (default 20; up to about 34 works)\n"
     "  a<area>  no triangle larger than area\n"
     "  a        (no number, with -p) the regional area constraints of the .poly file: no\n"
-    "           triangle of a region larger than its area (negative: no constraint)\n"
+    "           triangle of a region larger than its area (negative: no constraint); with -r\n"
+    "           the .area file's\n"
     "  A        regional attributes: one attribute per triangle, the region's from the .poly\n"
     "           file (0 outside every listed region), written in BASE.1.ele\n"
     "  c        keep the whole convex hull (its edges become segments)\n"
@@ -56,8 +62,7 @@ const char* const kHelpTri =
     "Output edges on an input segment carry its marker (in BASE.1.poly and .edge); vertices\n"
     "with marker 0 take the marker of a segment they lie on, else 1 on the boundary.\n"
     "When holes and the exterior remove every triangle, the output files are written empty\n"
-    "(0 items) with a warning, and the exit code is 0, as Triangle does. -r and .area files\n"
-    "(refining an earlier mesh) are not supported.\n"
+    "(0 items) with a warning, and the exit code is 0, as Triangle does.\n"
     "exit codes: 0 ok, 1 failure (message on stderr naming the file and line), 2 usage error\n";
 
 namespace {
@@ -67,6 +72,7 @@ constexpr const char* kName = "tri";
 struct Switches {
     bool poly = false, quality = false, area = false, hull = false, zero = false, edges = false, neigh = false;
     bool quiet = false, verbose = false, regional_attributes = false, regional_areas = false;
+    bool previous = false;  ///< -r: refine the mesh of NAME.node + NAME.ele
     double angle_deg = 20.0, max_area = 0.0;
     std::size_t max_steiner = 0;  ///< 0: automatic
 };
@@ -111,6 +117,18 @@ Status read_text(const std::string& path, std::string& text) {
     return Status::success();
 }
 
+// A .node file, or with -p a .poly file (and the .node of the same name when the .poly has no
+// vertices of its own).
+Status read_input(const std::string& path, const Switches& sw, TriangleInput& in) {
+    std::string text;
+    if (const Status st = read_text(path, text); !st) return st;
+    if (!sw.poly) return parse_node(path, text, in);
+    const std::string node_path = path.substr(0, path.size() - 5) + ".node";
+    std::string node_text;
+    const bool have_node = read_text(node_path, node_text).ok();
+    return parse_poly(path, text, node_path, have_node ? &node_text : nullptr, in);
+}
+
 void print_statistics(const TriMesh& mesh, const TriangulateReport& tr, const RefineReport& rr, bool refined,
                       double tri_ms, double refine_ms) {
     std::printf("\nRepairs: %zu duplicate vertices merged, %zu zero-length and %zu repeated segments dropped,\n"
@@ -153,53 +171,112 @@ void print_statistics(const TriMesh& mesh, const TriangulateReport& tr, const Re
     std::printf("\n  Triangulation: %.3f ms   Refinement: %.3f ms\n", tri_ms, refine_ms);
 }
 
-// Triangulation and refinement of the input. With regional area constraints (-a without a
-// number) the refinement only knows one global bound, so the mesh is rebuilt in rounds: every
-// vertex of the last round and the centroid of every triangle above its region's bound become
-// input vertices of the next, until no triangle is too large (each round at least splits
-// every offending triangle, so areas shrink geometrically; at most 64 rounds).
-Status build_mesh(const TriangleInput& in, const Switches& sw, TriMesh& initial, TriMesh& mesh,
-                  TriangulateReport& tr, RefineReport& rr, double& tri_ms, double& refine_ms) {
-    TriangulateOptions topt;
-    topt.domain = sw.poly && !sw.hull ? TriangulateDomain::enclosed_by_segments : TriangulateDomain::convex_hull;
-    Pslg pslg = in.pslg;
-    Status result;
-    for (int round = 0; round < 64; ++round) {
-        const auto t0 = std::chrono::steady_clock::now();
-        Status st = triangulate(pslg, topt, mesh, tr);
-        const auto t1 = std::chrono::steady_clock::now();
-        tri_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
-        if (!st) return st;
-        if (round == 0 && in.attribute_count > 0) initial = mesh;  // the attributes' interpolant
-        if (sw.quality || sw.area || sw.regional_areas) {
-            RefineOptions ropt;
-            ropt.min_angle_deg = sw.quality ? sw.angle_deg : 0.0;
-            ropt.max_area_px2 = sw.max_area;
-            // The automatic budget scales with the input so that what Triangle finishes (e.g.
-            // 10,000 random segments at -q20.7: ~31 Steiner points per vertex) finishes here too.
-            ropt.max_steiner_points = sw.max_steiner ? sw.max_steiner
-                                                     : std::max<std::size_t>(1000000, 100 * mesh.vertices.size());
-            result = refine(ropt, mesh, rr);
-            refine_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
-            if (!result && result.code != StatusCode::budget_exhausted) return result;
-        }
-        if (!sw.regional_areas || rr.budget_exhausted) break;
-        std::vector<double> bound;
-        regional_values(mesh, in.regions, true, bound);
-        std::vector<Vec2> centroids;
-        for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-            const Vec2 a = mesh.vertices[mesh.triangles[t][0]], b = mesh.vertices[mesh.triangles[t][1]],
-                       c = mesh.vertices[mesh.triangles[t][2]];
-            if (bound[t] > 0 && 0.5 * cross(b - a, c - a) > bound[t]) centroids.push_back((1.0 / 3.0) * (a + b + c));
-        }
-        if (centroids.empty()) break;
-        pslg.vertices.resize(in.pslg.vertices.size());
-        for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-            if (mesh.input_index[v] == kNoIndex || mesh.input_index[v] >= in.pslg.vertices.size())
-                pslg.vertices.push_back(mesh.vertices[v]);
-        pslg.vertices.insert(pslg.vertices.end(), centroids.begin(), centroids.end());
+// A varying area bound (RefineOptions::max_area_of_triangle), made from the triangulation
+// before refinement; empty when there is none.
+using AreaBoundFactory = std::function<std::function<double(Vec2, Vec2, Vec2)>(const TriMesh&)>;
+
+// Triangulation of `start` and its refinement (with the varying bound `make_bound` gives, if
+// any). `initial` receives the triangulation before refinement when `keep_initial`.
+Status build_mesh(const Pslg& start, const TriangulateOptions& topt, const Switches& sw, const AreaBoundFactory& make_bound,
+                  bool keep_initial, TriMesh& initial, TriMesh& mesh, TriangulateReport& tr, RefineReport& rr,
+                  double& tri_ms, double& refine_ms) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (const Status st = triangulate(start, topt, mesh, tr); !st) return st;
+    const auto t1 = std::chrono::steady_clock::now();
+    tri_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    if (keep_initial) initial = mesh;  // the attributes' interpolant
+    if (!(sw.quality || sw.area || make_bound)) return Status::success();
+    RefineOptions ropt;
+    ropt.min_angle_deg = sw.quality ? sw.angle_deg : 0.0;
+    ropt.max_area_px2 = sw.max_area;
+    std::function<double(Vec2, Vec2, Vec2)> bound;
+    if (make_bound) {
+        bound = make_bound(mesh);
+        ropt.max_area_of_triangle = [](void* f, Vec2 a, Vec2 b, Vec2 c) {
+            return (*static_cast<std::function<double(Vec2, Vec2, Vec2)>*>(f))(a, b, c);
+        };
+        ropt.max_area_context = &bound;
     }
+    // The automatic budget scales with the input so that what Triangle finishes (e.g. 10,000
+    // random segments at -q20.7: ~31 Steiner points per vertex) finishes here too.
+    ropt.max_steiner_points = sw.max_steiner ? sw.max_steiner : std::max<std::size_t>(1000000, 100 * mesh.vertices.size());
+    const Status result = refine(ropt, mesh, rr);
+    refine_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
     return result;
+}
+
+// What -r reads besides the TriangleInput: the previous mesh and its per-triangle data.
+struct PreviousMesh {
+    TriMesh mesh;
+    TriangleElements elements;
+    std::vector<double> max_areas;  ///< per triangle of the .area file (0: none); empty without one
+};
+
+// -r: NAME.node, NAME.ele, with -p NAME.poly (its segments, holes and regions; its vertices are
+// the .node's), with -a and no number NAME.area. The previous mesh's boundary edges become
+// segments (marker 0, before the .poly's so that a .poly marker wins where they coincide).
+Status read_previous(const std::string& base, const Switches& sw, TriangleInput& in, PreviousMesh& prev) {
+    std::string node_text, ele_text;
+    if (const Status st = read_text(base + ".node", node_text); !st) return st;
+    if (const Status st = parse_node(base + ".node", node_text, in); !st) return st;
+    if (const Status st = read_text(base + ".ele", ele_text); !st) return st;
+    if (const Status st = parse_ele(base + ".ele", ele_text, in.first_number, in.pslg.vertices.size(), prev.elements); !st) return st;
+    if (prev.elements.triangles.empty())
+        return Status::error(StatusCode::invalid_argument, base + ".ele: no triangles to refine");
+    if (const Status st = previous_mesh(base + ".ele", in.pslg.vertices, prev.elements, prev.mesh); !st) return st;
+    for (const auto& e : boundary_edges(prev.mesh)) {
+        in.pslg.segments.push_back(e);
+        in.segment_markers.push_back(0);
+    }
+    if (sw.poly) {
+        std::string poly_text;
+        TriangleInput poly;
+        if (const Status st = read_text(base + ".poly", poly_text); !st) return st;
+        if (const Status st = parse_poly(base + ".poly", poly_text, base + ".node", &node_text, poly); !st) return st;
+        if (poly.pslg.vertices.size() != in.pslg.vertices.size())
+            return Status::error(StatusCode::invalid_argument, base + ".poly: with -r its vertices are those of " + base +
+                                                                   ".node (give 0 vertices or the same ones)");
+        in.pslg.segments.insert(in.pslg.segments.end(), poly.pslg.segments.begin(), poly.pslg.segments.end());
+        in.segment_markers.insert(in.segment_markers.end(), poly.segment_markers.begin(), poly.segment_markers.end());
+        in.pslg.holes = poly.pslg.holes;  // written back to NAME.N+1.poly; the mesh itself says where holes are
+        in.regions = poly.regions;
+    }
+    if (sw.regional_areas) {
+        std::string area_text;
+        if (const Status st = read_text(base + ".area", area_text); !st) return st;
+        if (const Status st = parse_area(base + ".area", area_text, prev.elements.triangles.size(), prev.max_areas); !st) return st;
+    }
+    return Status::success();
+}
+
+// -r's starting point: the constrained Delaunay triangulation of the previous mesh's vertices and
+// boundary edges (and segments), with a hole in every piece that lies outside its triangles.
+Status previous_start(const TriangleInput& in, const PreviousMesh& prev, const TriangulateOptions& topt, Pslg& start) {
+    start = in.pslg;
+    start.holes.clear();
+    TriMesh cdt;
+    TriangulateReport report;
+    if (const Status st = triangulate(start, topt, cdt, report); !st) return st;
+    start.holes = holes_outside(prev.mesh, cdt, report.vertex_map);
+    return Status::success();
+}
+
+// -r: each triangle's .ele attributes are those of the previous triangle holding its centroid,
+// followed by the regional attribute when -A gave one.
+void carry_previous_attributes(const PreviousMesh& prev, const TriMesh& mesh, TriangleCarry& carry) {
+    const std::size_t na = prev.elements.attribute_count, nt = mesh.triangles.size();
+    if (na == 0 || nt == 0) return;
+    const std::vector<std::uint32_t> holder = containing_triangles(prev.mesh, mesh);
+    const std::size_t regional = carry.triangle_attribute_count;
+    std::vector<double> attributes;
+    attributes.reserve(nt * (na + regional));
+    for (std::size_t t = 0; t < nt; ++t) {
+        const double* from = prev.elements.attributes.data() + holder[t] * na;
+        attributes.insert(attributes.end(), from, from + na);
+        if (regional) attributes.push_back(carry.triangle_attributes[t]);
+    }
+    carry.triangle_attributes = std::move(attributes);
+    carry.triangle_attribute_count = na + regional;
 }
 
 }  // namespace
@@ -249,10 +326,9 @@ int cmd_tri(int argc, char** argv) {
                         return usage_error(kName, std::string("-S needs a positive whole number of Steiner points glued to it, in '") + arg + "'");
                     sw.max_steiner = static_cast<std::size_t>(value);
                     break;
-                case 'r':
-                    return usage_error(kName, "-r (refining an earlier mesh, with its .ele and .area files) is not supported");
+                case 'r': sw.previous = true; break;
                 default:
-                    return usage_error(kName, std::string("unknown switch '") + c + "' in '" + arg + "' (supported: p q a A c z e n S Q V)");
+                    return usage_error(kName, std::string("unknown switch '") + c + "' in '" + arg + "' (supported: p r q a A c z e n S Q V)");
             }
         }
     }
@@ -260,32 +336,43 @@ int cmd_tri(int argc, char** argv) {
 
     // Resolve the file name the way Triangle does: the extension may be left out.
     std::string path = input;
-    if (sw.poly && !ends_with(path, ".poly")) path += ".poly";
-    if (!sw.poly && !ends_with(path, ".node")) {
-        if (ends_with(path, ".poly")) return usage_error(kName, path + " is a .poly file: add -p");
-        path += ".node";
-    }
-    std::string text;
-    Status st = read_text(path, text);
-    if (!st) return fail(kName, st);
     TriangleInput in;
-    if (sw.poly) {
-        const std::string node_path = path.substr(0, path.size() - 5) + ".node";
-        std::string node_text;
-        const bool have_node = read_text(node_path, node_text).ok();
-        st = parse_poly(path, text, node_path, have_node ? &node_text : nullptr, in);
+    PreviousMesh prev;
+    Status st;
+    if (sw.previous) {
+        for (const char* ext : {".node", ".ele", ".poly", ".area"})
+            if (ends_with(path, ext)) path.resize(path.size() - std::strlen(ext));
+        st = read_previous(path, sw, in, prev);
+        path += ".node";
     } else {
-        st = parse_node(path, text, in);
+        if (sw.poly && !ends_with(path, ".poly")) path += ".poly";
+        if (!sw.poly && !ends_with(path, ".node")) {
+            if (ends_with(path, ".poly")) return usage_error(kName, path + " is a .poly file: add -p");
+            path += ".node";
+        }
+        st = read_input(path, sw, in);
     }
     if (!st) return fail(kName, st);
     if (!sw.quiet) std::printf("Opening %s.\n", path.c_str());
 
-    if (sw.regional_areas && !sw.poly) sw.regional_areas = false;  // no .poly, no regional constraints
+    if (sw.regional_areas && !sw.poly && !sw.previous) sw.regional_areas = false;  // no .poly, no regional constraints
+    TriangulateOptions topt;
+    topt.domain = (sw.poly && !sw.hull) || sw.previous ? TriangulateDomain::enclosed_by_segments : TriangulateDomain::convex_hull;
+    Pslg start = in.pslg;
+    AreaBoundFactory make_bound;
+    if (sw.previous) {
+        st = previous_start(in, prev, topt, start);
+        if (!st) return fail(kName, Status::error(st.code, path + ": " + st.message));
+        if (!prev.max_areas.empty())
+            make_bound = [&prev](const TriMesh&) { return PreviousAreaBound(prev.mesh, prev.max_areas); };
+    } else if (sw.regional_areas) {
+        make_bound = [&in](const TriMesh& cdt) { return regional_area_bound(cdt, in.regions); };
+    }
     TriMesh mesh, initial;
     TriangulateReport tr;
     RefineReport rr;
     double tri_ms = 0, refine_ms = 0;
-    st = build_mesh(in, sw, initial, mesh, tr, rr, tri_ms, refine_ms);
+    st = build_mesh(start, topt, sw, make_bound, in.attribute_count > 0, initial, mesh, tr, rr, tri_ms, refine_ms);
     const bool refining = sw.quality || sw.area || sw.regional_areas;
     const bool empty = !st && st.code == StatusCode::invalid_argument &&
                        st.message.find("remove every triangle") != std::string::npos;
@@ -302,6 +389,7 @@ int cmd_tri(int argc, char** argv) {
     }
     TriangleCarry carry;
     carry_over(initial, mesh, in, tr.vertex_map, sw.regional_attributes && sw.poly, carry);
+    if (sw.previous) carry_previous_attributes(prev, mesh, carry);
 
     const int first = in.numbered ? in.first_number : (sw.zero ? 0 : 1);
     TriangleOutput out;

@@ -75,8 +75,9 @@ std::vector<std::uint32_t> segment_chain(const TriMesh& m, const ConstrainedAdja
     return cur == b ? chain : std::vector<std::uint32_t>{};
 }
 
-// The triangle of `m` containing p (walking from `hint`, else scanning), with barycentric weights.
-std::uint32_t locate(const TriMesh& m, Vec2 p, std::uint32_t hint, std::array<double, 3>& w) {
+}  // namespace
+
+std::uint32_t locate_triangle(const TriMesh& m, Vec2 p, std::uint32_t hint, std::array<double, 3>& w) {
     const auto weights = [&](std::uint32_t t, std::array<double, 3>& out) {
         const auto& v = m.triangles[t];
         const double area = orient(m.vertices[v[0]], m.vertices[v[1]], m.vertices[v[2]]);
@@ -109,6 +110,8 @@ std::uint32_t locate(const TriMesh& m, Vec2 p, std::uint32_t hint, std::array<do
     }
     return best;
 }
+
+namespace {
 
 // Attributes of the initial triangulation's vertices: the input's, and for crossing vertices the
 // linear interpolation along an input segment through them.
@@ -149,7 +152,7 @@ void interpolate_attributes(const TriMesh& initial, const TriMesh& mesh, const T
             continue;
         }
         std::array<double, 3> w{};
-        hint = locate(initial, mesh.vertices[v], hint, w);
+        hint = locate_triangle(initial, mesh.vertices[v], hint, w);
         double sum = 0;
         for (double& x : w) sum += (x = std::max(0.0, x));
         const auto& tri = initial.triangles[hint];
@@ -171,7 +174,7 @@ void regional_values(const TriMesh& mesh, const std::vector<TriangleRegion>& reg
     for (std::uint32_t r = 0; r < regions.size(); ++r) {
         const double value = areas ? std::max(0.0, regions[r].max_area) : regions[r].attribute;
         std::array<double, 3> w{};
-        const std::uint32_t start = locate(mesh, regions[r].point, 0, w);
+        const std::uint32_t start = locate_triangle(mesh, regions[r].point, 0, w);
         if (*std::min_element(w.begin(), w.end()) < -1e-9) continue;  // in a hole or outside
         stack.assign(1, start);
         seen_by[start] = r;
@@ -187,6 +190,17 @@ void regional_values(const TriMesh& mesh, const std::vector<TriangleRegion>& reg
             }
         }
     }
+}
+
+std::function<double(Vec2, Vec2, Vec2)> regional_area_bound(const TriMesh& cdt, const std::vector<TriangleRegion>& regions) {
+    std::vector<double> bound;
+    regional_values(cdt, regions, true, bound);
+    std::uint32_t hint = 0;
+    return [cdt, bound, hint](Vec2 a, Vec2 b, Vec2 c) mutable {
+        std::array<double, 3> w{};
+        hint = locate_triangle(cdt, (1.0 / 3.0) * (a + b + c), hint, w);
+        return bound[hint];
+    };
 }
 
 void carry_over(const TriMesh& initial, const TriMesh& mesh, const TriangleInput& input,
@@ -220,7 +234,10 @@ void carry_over(const TriMesh& initial, const TriMesh& mesh, const TriangleInput
         out.vertex_markers[v] = own != 0 ? own : from_segment[v] != 0 ? from_segment[v] : on_boundary[v] ? 1 : 0;
     }
     if (input.attribute_count > 0) interpolate_attributes(initial, mesh, input, vertex_map, out);
-    if (regional) regional_values(mesh, input.regions, false, out.triangle_attributes);
+    if (regional) {
+        regional_values(mesh, input.regions, false, out.triangle_attributes);
+        out.triangle_attribute_count = 1;
+    }
 }
 
 }  // namespace ccm::cli

@@ -195,6 +195,77 @@ Status parse_poly(const std::string& name, const std::string& text, const std::s
     return Status::success();
 }
 
+Status parse_ele(const std::string& name, const std::string& text, int first_vertex, std::size_t vertex_count,
+                 TriangleElements& out) {
+    out = TriangleElements{};
+    Records rec(name, text);
+    std::vector<std::string> tok;
+    if (!rec.next(tok)) return rec.error("empty file (expected '<#triangles> <nodes per triangle> <#attributes>')");
+    std::int64_t n = 0, corners = 3, nattr = 0;
+    CCM_TRY(rec.count(tok[0], n, "triangles"));
+    if (tok.size() > 1) CCM_TRY(rec.integer(tok[1], corners, "the nodes per triangle"));
+    if (corners != 3 && corners != 6) return rec.error("the nodes per triangle must be 3 or 6");
+    if (tok.size() > 2) CCM_TRY(rec.count(tok[2], nattr, "attributes"));
+    if (nattr > kMaxAttributes) return rec.error("too many attributes");
+    out.attribute_count = static_cast<std::size_t>(nattr);
+    const std::int64_t nv = static_cast<std::int64_t>(vertex_count);
+    std::int64_t first = 0;
+    for (std::int64_t i = 0; i < n; ++i) {
+        if (!rec.next(tok)) return rec.error("expected " + std::to_string(n) + " triangles, found " + std::to_string(i));
+        if (static_cast<std::int64_t>(tok.size()) < 1 + corners + nattr)
+            return rec.error("triangle line needs a number, " + std::to_string(corners) + " nodes" + (nattr ? " and attributes" : ""));
+        std::int64_t number = 0;
+        CCM_TRY(rec.integer(tok[0], number, "the triangle number"));
+        if (i == 0 && number != 0 && number != 1) return rec.error("the first triangle must be numbered 0 or 1");
+        if (i == 0) first = number;
+        if (number != first + i) return rec.error("triangle numbers must be consecutive (expected " + std::to_string(first + i) + ")");
+        std::array<std::uint32_t, 3> tri{};
+        for (int k = 0; k < 3; ++k) {
+            std::int64_t v = 0;
+            CCM_TRY(rec.integer(tok[1 + k], v, "a node"));
+            if (v < first_vertex || v >= first_vertex + nv)
+                return rec.error("node out of range (vertices are " + std::to_string(first_vertex) + ".." +
+                                 std::to_string(first_vertex + nv - 1) + ")");
+            tri[k] = static_cast<std::uint32_t>(v - first_vertex);
+        }
+        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) return rec.error("a triangle repeats a node");
+        out.triangles.push_back(tri);
+        for (std::int64_t a = 0; a < nattr; ++a) {
+            double value = 0;
+            CCM_TRY(rec.real(tok[1 + corners + a], value, "an attribute"));
+            out.attributes.push_back(value);
+        }
+    }
+    return Status::success();
+}
+
+Status parse_area(const std::string& name, const std::string& text, std::size_t triangle_count,
+                  std::vector<double>& max_areas) {
+    max_areas.clear();
+    Records rec(name, text);
+    std::vector<std::string> tok;
+    if (!rec.next(tok)) return rec.error("empty file (expected '<#triangles>')");
+    std::int64_t n = 0, first = 0;
+    CCM_TRY(rec.count(tok[0], n, "triangles"));
+    if (n != static_cast<std::int64_t>(triangle_count))
+        return rec.error(std::to_string(n) + " triangles, but the .ele file has " + std::to_string(triangle_count));
+    std::vector<double> areas;
+    for (std::int64_t i = 0; i < n; ++i) {
+        if (!rec.next(tok)) return rec.error("expected " + std::to_string(n) + " triangles, found " + std::to_string(i));
+        if (tok.size() < 2) return rec.error("area line needs a triangle number and a maximum area");
+        std::int64_t number = 0;
+        CCM_TRY(rec.integer(tok[0], number, "the triangle number"));
+        if (i == 0 && number != 0 && number != 1) return rec.error("the first triangle must be numbered 0 or 1");
+        if (i == 0) first = number;
+        if (number != first + i) return rec.error("triangle numbers must be consecutive (expected " + std::to_string(first + i) + ")");
+        double area = 0;
+        CCM_TRY(rec.real(tok[1], area, "the maximum area"));
+        areas.push_back(std::max(0.0, area));
+    }
+    max_areas = std::move(areas);
+    return Status::success();
+}
+
 void format_outputs(const TriMesh& mesh, const TriangleInput& input, const TriangleCarry& carry, int first,
                     bool want_edge, bool want_neigh, bool want_poly, TriangleOutput& out) {
     const std::size_t nv = mesh.vertices.size(), nt = mesh.triangles.size();
@@ -216,12 +287,13 @@ void format_outputs(const TriMesh& mesh, const TriangleInput& input, const Trian
     }
     // .ele
     std::string& ele = out.ele;
-    const bool regional = carry.triangle_attributes.size() == nt && nt > 0;
-    ele = std::to_string(nt) + "  3  " + (regional ? "1" : "0") + "\n";
+    const std::size_t na =
+        nt > 0 && carry.triangle_attributes.size() == nt * carry.triangle_attribute_count ? carry.triangle_attribute_count : 0;
+    ele = std::to_string(nt) + "  3  " + std::to_string(na) + "\n";
     for (std::size_t t = 0; t < nt; ++t) {
         ele += std::to_string(t + first) + "  " + std::to_string(mesh.triangles[t][0] + first) + "  " +
                std::to_string(mesh.triangles[t][1] + first) + "  " + std::to_string(mesh.triangles[t][2] + first);
-        if (regional) append_number(ele, carry.triangle_attributes[t]);
+        for (std::size_t a = 0; a < na; ++a) append_number(ele, carry.triangle_attributes[t * na + a]);
         ele += "\n";
     }
     // Edges, each once, with boundary markers; constrained ones for .poly.

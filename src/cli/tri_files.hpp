@@ -43,6 +43,26 @@ Status parse_node(const std::string& name, const std::string& text, TriangleInpu
 Status parse_poly(const std::string& name, const std::string& text, const std::string& node_name,
                   const std::string* node_text, TriangleInput& out);
 
+/// The triangles of a .ele file (for -r, refining an earlier mesh): corners as 0-based vertex
+/// indices (the first three nodes of a line; a 6-node line's extra nodes are ignored) and
+/// `attribute_count` attributes per triangle.
+struct TriangleElements {
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    std::size_t attribute_count = 0;
+    std::vector<double> attributes;  ///< attribute_count per triangle, triangle after triangle
+};
+
+/// Parses a .ele file's text: `<#triangles> <nodes per triangle> <#attributes>`, then
+/// `<#> <node> <node> <node> ... [attributes]`, triangles numbered consecutively from 0 or 1,
+/// nodes numbered like the .node file (`first_vertex`, `vertex_count` vertices).
+Status parse_ele(const std::string& name, const std::string& text, int first_vertex, std::size_t vertex_count,
+                 TriangleElements& out);
+/// Parses a .area file's text: `<#triangles>`, then `<#> <maximum area>` per triangle (numbered
+/// consecutively from 0 or 1); `triangle_count` must match the .ele. A maximum area <= 0 means
+/// no constraint (Triangle documents a negative one) and is stored as 0.
+Status parse_area(const std::string& name, const std::string& text, std::size_t triangle_count,
+                  std::vector<double>& max_areas);
+
 /// Output files as text, in Triangle's formats with numbering base `first`.
 struct TriangleOutput {
     std::string node, ele, edge, neigh, poly;

@@ -155,6 +155,13 @@ struct Refiner {
         return s;
     }
 
+    /// Above the caller's varying area bound (RefineOptions::max_area_of_triangle), if any.
+    bool above_varying_bound(const std::array<std::uint32_t, 3>& v, double area) const {
+        if (!opt.max_area_of_triangle) return false;
+        const double bound = opt.max_area_of_triangle(opt.max_area_context, p(v[0]), p(v[1]), p(v[2]));
+        return bound > 0 && area > bound;
+    }
+
     /// Is triangle t bad, and with which key; `skip` set when the MPW rule exempts it.
     bool classify(std::uint32_t t, double& key, bool& exempt) const {
         const auto& v = w.tri[t];
@@ -165,7 +172,8 @@ struct Refiner {
         const Vec2 a = p(v[next3(s)]) - p(v[s]), b = p(v[prev3(s)]) - p(v[s]);
         const double d = dot(a, b);
         const bool bad_angle = d > 0 && d * d > good_cos2 * l2[next3(s)] * l2[prev3(s)];
-        const bool bad_area = opt.max_area_px2 > 0 && 0.5 * std::fabs(cross(a, b)) > opt.max_area_px2;
+        const double area = 0.5 * std::fabs(cross(a, b));
+        const bool bad_area = (opt.max_area_px2 > 0 && area > opt.max_area_px2) || above_varying_bound(v, area);
         if (!bad_angle && !bad_area) return false;
         if (bad_area) return true;  // the small-angle exemption is for angles only
         // Miller–Pav–Walkington: both ends of the shortest edge on different segments that share
@@ -601,7 +609,7 @@ Status refine(const RefineOptions& options, TriMesh& mesh, RefineReport& report)
     r.kind = mesh.kind.empty() ? std::vector<VertexKind>(nv, VertexKind::input) : mesh.kind;
     r.find_segments();
 
-    if (options.min_angle_deg > 0 || options.max_area_px2 > 0) {
+    if (options.min_angle_deg > 0 || options.max_area_px2 > 0 || options.max_area_of_triangle) {
         for (std::uint32_t t = 0; t < nt; ++t)
             for (int k = 0; k < 3; ++k)
                 if (w.con[t][k] && (w.nbr[t][k] == kNoIndex || w.nbr[t][k] > t)) r.check_subsegment(t, k);
