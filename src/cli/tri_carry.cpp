@@ -19,24 +19,32 @@ namespace {
 
 double orient(Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); }
 
-// The constrained edges around every vertex (CSR).
+// The constrained edges around every vertex (CSR), each vertex's neighbours in increasing order
+// (segment_chain breaks ties by that order). Counting sort: every edge is taken once, from the
+// triangle on its boundary side or the lower-numbered of its two triangles.
 struct ConstrainedAdjacency {
     std::vector<std::uint32_t> offsets, targets;
     explicit ConstrainedAdjacency(const TriMesh& m) {
-        std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-        for (std::size_t t = 0; t < m.triangles.size(); ++t)
-            for (int k = 0; k < 3; ++k)
-                if (m.constrained[t][k]) {
-                    const std::uint32_t a = m.triangles[t][(k + 1) % 3], b = m.triangles[t][(k + 2) % 3];
-                    pairs.push_back({a, b});
-                    pairs.push_back({b, a});
-                }
-        std::sort(pairs.begin(), pairs.end());
-        pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
         offsets.assign(m.vertices.size() + 1, 0);
-        for (const auto& p : pairs) ++offsets[p.first + 1];
+        const auto for_each_edge = [&m](auto&& visit) {
+            for (std::uint32_t t = 0; t < m.triangles.size(); ++t)
+                for (int k = 0; k < 3; ++k)
+                    if (m.constrained[t][k] && (m.neighbours[t][k] == kNoIndex || m.neighbours[t][k] > t))
+                        visit(m.triangles[t][(k + 1) % 3], m.triangles[t][(k + 2) % 3]);
+        };
+        for_each_edge([&](std::uint32_t a, std::uint32_t b) {
+            ++offsets[a + 1];
+            ++offsets[b + 1];
+        });
         for (std::size_t v = 0; v < m.vertices.size(); ++v) offsets[v + 1] += offsets[v];
-        for (const auto& p : pairs) targets.push_back(p.second);
+        targets.resize(offsets.back());
+        std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+        for_each_edge([&](std::uint32_t a, std::uint32_t b) {
+            targets[fill[a]++] = b;
+            targets[fill[b]++] = a;
+        });
+        for (std::size_t v = 0; v < m.vertices.size(); ++v)
+            std::sort(targets.begin() + offsets[v], targets.begin() + offsets[v + 1]);
     }
 };
 

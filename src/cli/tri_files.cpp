@@ -9,7 +9,11 @@
 #include "cli/tri_carry.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <limits>
 #include <string_view>
 
 namespace ccm::cli {
@@ -18,28 +22,48 @@ namespace {
 constexpr std::int64_t kMaxCount = std::int64_t{1} << 26;  // vertices, segments or holes per file
 constexpr std::int64_t kMaxAttributes = 1024;
 
+/// A finite number: std::from_chars (no locale, no allocation; correctly rounded as strtod is),
+/// and for what it does not take (a leading '+', hexadecimal) or reads differently (subnormals,
+/// which strtod flags as a range error) the strtod of parse_double, so the accepted set is
+/// parse_double's.
+bool parse_real(std::string_view token, double& v) {
+    double x = 0;
+    const auto r = std::from_chars(token.data(), token.data() + token.size(), x);
+    if (r.ec == std::errc() && r.ptr == token.data() + token.size() && std::isfinite(x) &&
+        (x == 0 || std::fabs(x) >= std::numeric_limits<double>::min())) {
+        v = x;
+        return true;
+    }
+    return parse_double(std::string(token).c_str(), v);
+}
+
+bool parse_integer(std::string_view token, std::int64_t& v) {
+    const auto r = std::from_chars(token.data(), token.data() + token.size(), v);
+    return r.ec == std::errc() && r.ptr == token.data() + token.size() && !token.empty();
+}
+
 /// Splits a text into records: whitespace-separated tokens of a line, '#' to end of line a
-/// comment, blank lines skipped.
+/// comment, blank lines skipped. Tokens are views into the text.
 class Records {
 public:
     Records(const std::string& name, const std::string& text) : name_(name), text_(text) {}
 
-    bool next(std::vector<std::string>& tokens) {
+    bool next(std::vector<std::string_view>& tokens) {
         tokens.clear();
-        while (pos_ < text_.size()) {
-            std::size_t end = text_.find('\n', pos_);
-            if (end == std::string::npos) end = text_.size();
+        const char* const data = text_.data();
+        const std::size_t size = text_.size();
+        while (pos_ < size) {
+            const void* newline = std::memchr(data + pos_, '\n', size - pos_);
+            const std::size_t end = newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - data) : size;
             ++line_;
-            std::string_view line(text_.data() + pos_, end - pos_);
+            std::size_t i = pos_;
             pos_ = end + 1;
-            const std::size_t hash = line.find('#');
-            if (hash != std::string_view::npos) line = line.substr(0, hash);
-            std::size_t i = 0;
-            while (i < line.size()) {
-                while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r' || line[i] == ',')) ++i;
+            while (i < end) {
+                while (i < end && is_separator(data[i])) ++i;
+                if (i < end && data[i] == '#') break;  // a comment to the end of the line
                 std::size_t j = i;
-                while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r' && line[j] != ',') ++j;
-                if (j > i) tokens.emplace_back(line.substr(i, j - i));
+                while (j < end && !is_separator(data[j]) && data[j] != '#') ++j;
+                if (j > i) tokens.emplace_back(data + i, j - i);
                 i = j;
             }
             if (!tokens.empty()) return true;
@@ -50,15 +74,17 @@ public:
     Status error(const std::string& what) const {
         return Status::error(StatusCode::decode_error, name_ + ":" + std::to_string(line_) + ": " + what);
     }
-    Status integer(const std::string& token, std::int64_t& v, const char* what) const {
-        if (!parse_int(token.c_str(), v)) return error(std::string("expected an integer for ") + what + ", got '" + token + "'");
+    Status integer(std::string_view token, std::int64_t& v, const char* what) const {
+        if (!parse_integer(token, v))
+            return error(std::string("expected an integer for ") + what + ", got '" + std::string(token) + "'");
         return Status::success();
     }
-    Status real(const std::string& token, double& v, const char* what) const {
-        if (!parse_double(token.c_str(), v)) return error(std::string("expected a finite number for ") + what + ", got '" + token + "'");
+    Status real(std::string_view token, double& v, const char* what) const {
+        if (!parse_real(token, v))
+            return error(std::string("expected a finite number for ") + what + ", got '" + std::string(token) + "'");
         return Status::success();
     }
-    Status count(const std::string& token, std::int64_t& v, const char* what) const {
+    Status count(std::string_view token, std::int64_t& v, const char* what) const {
         Status st = integer(token, v, what);
         if (!st) return st;
         if (v < 0) return error(std::string("negative ") + what);
@@ -67,6 +93,8 @@ public:
     }
 
 private:
+    static bool is_separator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == ','; }
+
     const std::string& name_;
     const std::string& text_;
     std::size_t pos_ = 0;
@@ -80,7 +108,7 @@ private:
     } while (0)
 
 /// Reads the vertex section (header already split into `header`).
-Status read_vertices(Records& rec, const std::vector<std::string>& header, TriangleInput& out) {
+Status read_vertices(Records& rec, const std::vector<std::string_view>& header, TriangleInput& out) {
     if (header.size() < 1) return rec.error("missing vertex count");
     std::int64_t n = 0, dim = 2, nattr = 0, nmark = 0;
     CCM_TRY(rec.count(header[0], n, "vertices"));
@@ -93,7 +121,7 @@ Status read_vertices(Records& rec, const std::vector<std::string>& header, Trian
     out.attribute_count = static_cast<std::size_t>(nattr);
     out.has_vertex_markers = nmark == 1;
     out.pslg.vertices.reserve(static_cast<std::size_t>(std::min<std::int64_t>(n, 1 << 20)));
-    std::vector<std::string> tok;
+    std::vector<std::string_view> tok;
     for (std::int64_t i = 0; i < n; ++i) {
         if (!rec.next(tok)) return rec.error("expected " + std::to_string(n) + " vertices, found " + std::to_string(i));
         if (static_cast<std::int64_t>(tok.size()) < 3 + nattr + nmark)
@@ -126,7 +154,7 @@ Status read_vertices(Records& rec, const std::vector<std::string>& header, Trian
 Status parse_node(const std::string& name, const std::string& text, TriangleInput& out) {
     out = TriangleInput{};
     Records rec(name, text);
-    std::vector<std::string> header;
+    std::vector<std::string_view> header;
     if (!rec.next(header)) return rec.error("empty file (expected '<#vertices> 2 <#attributes> <#markers>')");
     return read_vertices(rec, header, out);
 }
@@ -135,7 +163,7 @@ Status parse_poly(const std::string& name, const std::string& text, const std::s
                   const std::string* node_text, TriangleInput& out) {
     out = TriangleInput{};
     Records rec(name, text);
-    std::vector<std::string> tok;
+    std::vector<std::string_view> tok;
     if (!rec.next(tok)) return rec.error("empty file (expected '<#vertices> 2 <#attributes> <#markers>')");
     std::int64_t n = 0;
     CCM_TRY(rec.count(tok[0], n, "vertices"));
@@ -199,7 +227,7 @@ Status parse_ele(const std::string& name, const std::string& text, int first_ver
                  TriangleElements& out) {
     out = TriangleElements{};
     Records rec(name, text);
-    std::vector<std::string> tok;
+    std::vector<std::string_view> tok;
     if (!rec.next(tok)) return rec.error("empty file (expected '<#triangles> <nodes per triangle> <#attributes>')");
     std::int64_t n = 0, corners = 3, nattr = 0;
     CCM_TRY(rec.count(tok[0], n, "triangles"));
@@ -243,7 +271,7 @@ Status parse_area(const std::string& name, const std::string& text, std::size_t 
                   std::vector<double>& max_areas) {
     max_areas.clear();
     Records rec(name, text);
-    std::vector<std::string> tok;
+    std::vector<std::string_view> tok;
     if (!rec.next(tok)) return rec.error("empty file (expected '<#triangles>')");
     std::int64_t n = 0, first = 0;
     CCM_TRY(rec.count(tok[0], n, "triangles"));
@@ -266,77 +294,144 @@ Status parse_area(const std::string& name, const std::string& text, std::size_t 
     return Status::success();
 }
 
+namespace {
+
+/// Appends Triangle's text records to a string: integers, and reals as "  %.17g" would print
+/// them (std::to_chars with a precision prints as printf does, without its locale and its
+/// multi-precision path, several times faster), numbers separated by two spaces. Writes into
+/// spare capacity through a pointer (one size check a number, no call per piece); the string
+/// has its final length once the writer is gone.
+class RecordWriter {
+public:
+    RecordWriter(std::string& out, std::size_t expected_bytes) : out_(out) {
+        out_.clear();
+        grow(expected_bytes);
+    }
+    ~RecordWriter() { out_.resize(static_cast<std::size_t>(at_ - out_.data())); }
+    RecordWriter(const RecordWriter&) = delete;
+    RecordWriter& operator=(const RecordWriter&) = delete;
+
+    RecordWriter& integer(std::int64_t v) {
+        room(24);
+        at_ = std::to_chars(at_, end_, v).ptr;
+        return *this;
+    }
+    RecordWriter& then_integer(std::int64_t v) {
+        room(26);
+        *at_++ = ' ';
+        *at_++ = ' ';
+        at_ = std::to_chars(at_, end_, v).ptr;
+        return *this;
+    }
+    RecordWriter& then_real(double v) {
+        room(40);  // two spaces, sign, 17 digits, point, "e-308"
+        *at_++ = ' ';
+        *at_++ = ' ';
+        at_ = std::to_chars(at_, end_, v, std::chars_format::general, 17).ptr;
+        return *this;
+    }
+    RecordWriter& text(const std::string& s) {
+        room(s.size());
+        std::memcpy(at_, s.data(), s.size());
+        at_ += s.size();
+        return *this;
+    }
+    RecordWriter& end_line() {
+        room(1);
+        *at_++ = '\n';
+        return *this;
+    }
+
+private:
+    void room(std::size_t n) {
+        if (static_cast<std::size_t>(end_ - at_) < n) grow(2 * out_.size() + n + 256);
+    }
+    void grow(std::size_t size) {
+        const std::size_t used = at_ ? static_cast<std::size_t>(at_ - out_.data()) : 0;
+        out_.resize(std::max(size, used));
+        at_ = out_.data() + used;
+        end_ = out_.data() + out_.size();
+    }
+
+    std::string& out_;
+    char* at_ = nullptr;
+    char* end_ = nullptr;
+};
+
+}  // namespace
+
 void format_outputs(const TriMesh& mesh, const TriangleInput& input, const TriangleCarry& carry, int first,
                     bool want_edge, bool want_neigh, bool want_poly, TriangleOutput& out) {
-    const std::size_t nv = mesh.vertices.size(), nt = mesh.triangles.size();
-    char buf[128];
-    auto append_number = [&](std::string& s, double v) {
-        std::snprintf(buf, sizeof buf, "  %.17g", v);
-        s += buf;
-    };
-    // .node
-    std::string& node = out.node;
-    node = std::to_string(nv) + "  2  " + std::to_string(input.attribute_count) + "  1\n";
+    const std::size_t nv = mesh.vertices.size(), nt = mesh.triangles.size(), nva = input.attribute_count;
+    const std::int64_t base = first;
+    // .node: number, x, y, attributes, marker.
+    RecordWriter node(out.node, 64 + nv * (52 + 25 * nva));
+    node.integer(static_cast<std::int64_t>(nv)).then_integer(2).then_integer(static_cast<std::int64_t>(nva)).then_integer(1).end_line();
     for (std::size_t v = 0; v < nv; ++v) {
-        node += std::to_string(v + first);
-        append_number(node, mesh.vertices[v].x);
-        append_number(node, mesh.vertices[v].y);
-        for (std::size_t a = 0; a < input.attribute_count; ++a)
-            append_number(node, v < carry.vertex_attributes.size() ? carry.vertex_attributes[v][a] : 0.0);
-        node += "  " + std::to_string(v < carry.vertex_markers.size() ? carry.vertex_markers[v] : 0) + "\n";
+        node.integer(static_cast<std::int64_t>(v) + base).then_real(mesh.vertices[v].x).then_real(mesh.vertices[v].y);
+        for (std::size_t a = 0; a < nva; ++a) node.then_real(v < carry.vertex_attributes.size() ? carry.vertex_attributes[v][a] : 0.0);
+        node.then_integer(v < carry.vertex_markers.size() ? carry.vertex_markers[v] : 0).end_line();
     }
-    // .ele
-    std::string& ele = out.ele;
+    // .ele: number, three corners, triangle attributes.
     const std::size_t na =
         nt > 0 && carry.triangle_attributes.size() == nt * carry.triangle_attribute_count ? carry.triangle_attribute_count : 0;
-    ele = std::to_string(nt) + "  3  " + std::to_string(na) + "\n";
+    RecordWriter ele(out.ele, 64 + nt * (32 + 25 * na));
+    ele.integer(static_cast<std::int64_t>(nt)).then_integer(3).then_integer(static_cast<std::int64_t>(na)).end_line();
     for (std::size_t t = 0; t < nt; ++t) {
-        ele += std::to_string(t + first) + "  " + std::to_string(mesh.triangles[t][0] + first) + "  " +
-               std::to_string(mesh.triangles[t][1] + first) + "  " + std::to_string(mesh.triangles[t][2] + first);
-        for (std::size_t a = 0; a < na; ++a) append_number(ele, carry.triangle_attributes[t * na + a]);
-        ele += "\n";
+        const auto& v = mesh.triangles[t];
+        ele.integer(static_cast<std::int64_t>(t) + base).then_integer(v[0] + base).then_integer(v[1] + base).then_integer(v[2] + base);
+        for (std::size_t a = 0; a < na; ++a) ele.then_real(carry.triangle_attributes[t * na + a]);
+        ele.end_line();
     }
-    // Edges, each once, with boundary markers; constrained ones for .poly.
-    std::string edges, segments;
-    std::size_t ne = 0, nseg = 0;
-    for (std::size_t t = 0; t < nt; ++t)
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t s = mesh.neighbours[t][k];
-            if (s != kNoIndex && s < t) continue;
-            const std::uint32_t a = mesh.triangles[t][(k + 1) % 3], b = mesh.triangles[t][(k + 2) % 3];
-            // An edge on an input segment has its marker; other boundary edges 1, the rest 0.
-            const auto found = carry.segment_markers.find(edge_key(a, b));
-            std::int64_t marker = found != carry.segment_markers.end() ? found->second : 0;
-            if (marker == 0 && s == kNoIndex) marker = 1;
-            const std::string body = std::to_string(a + first) + "  " + std::to_string(b + first) + "  " + std::to_string(marker) + "\n";
-            if (want_edge) edges += std::to_string(ne + first) + "  " + body;
-            ++ne;
-            if (want_poly && mesh.constrained[t][k]) {
-                segments += std::to_string(nseg + first) + "  " + body;
-                ++nseg;
-            }
-        }
-    if (want_edge) out.edge = std::to_string(ne) + "  1\n" + edges;
-    if (want_poly) {
-        out.poly = "0  2  " + std::to_string(input.attribute_count) + "  1\n" + std::to_string(nseg) + "  1\n" + segments;
-        out.poly += std::to_string(input.pslg.holes.size()) + "\n";
-        for (std::size_t h = 0; h < input.pslg.holes.size(); ++h) {
-            out.poly += std::to_string(h + first);
-            append_number(out.poly, input.pslg.holes[h].x);
-            append_number(out.poly, input.pslg.holes[h].y);
-            out.poly += "\n";
-        }
-    }
-    if (want_neigh) {
-        std::string& ng = out.neigh;
-        ng = std::to_string(nt) + "  3\n";
-        for (std::size_t t = 0; t < nt; ++t) {
-            ng += std::to_string(t + first);
+    // Edges, each once, with boundary markers; the constrained ones are the .poly's segments.
+    std::string edge_lines, segment_lines;
+    std::int64_t ne = 0, nseg = 0;
+    {  // the writers give the strings their length when they go
+        RecordWriter edges(edge_lines, want_edge ? 16 + nt * 40 : 0), segments(segment_lines, want_poly ? 16 + nt * 8 : 0);
+        for (std::size_t t = 0; t < nt; ++t)
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t s = mesh.neighbours[t][k];
-                ng += "  " + (s == kNoIndex ? std::string("-1") : std::to_string(s + first));
+                if (s != kNoIndex && s < t) continue;
+                const bool segment = want_poly && mesh.constrained[t][k];
+                if (!want_edge && !segment) {
+                    ++ne;
+                    continue;
+                }
+                const std::uint32_t a = mesh.triangles[t][(k + 1) % 3], b = mesh.triangles[t][(k + 2) % 3];
+                // An edge on an input segment has its marker; other boundary edges 1, the rest 0.
+                const auto found = carry.segment_markers.find(edge_key(a, b));
+                std::int64_t marker = found != carry.segment_markers.end() ? found->second : 0;
+                if (marker == 0 && s == kNoIndex) marker = 1;
+                if (want_edge) edges.integer(ne + base).then_integer(a + base).then_integer(b + base).then_integer(marker).end_line();
+                ++ne;
+                if (segment) {
+                    segments.integer(nseg + base).then_integer(a + base).then_integer(b + base).then_integer(marker).end_line();
+                    ++nseg;
+                }
             }
-            ng += "\n";
+    }
+    if (want_edge) {
+        RecordWriter(out.edge, 16 + edge_lines.size()).integer(ne).then_integer(1).end_line().text(edge_lines);
+    }
+    if (want_poly) {
+        RecordWriter poly(out.poly, 64 + segment_lines.size() + 60 * input.pslg.holes.size());
+        poly.integer(0).then_integer(2).then_integer(static_cast<std::int64_t>(nva)).then_integer(1).end_line();
+        poly.integer(nseg).then_integer(1).end_line();
+        poly.text(segment_lines);
+        poly.integer(static_cast<std::int64_t>(input.pslg.holes.size())).end_line();
+        for (std::size_t h = 0; h < input.pslg.holes.size(); ++h)
+            poly.integer(static_cast<std::int64_t>(h) + base).then_real(input.pslg.holes[h].x).then_real(input.pslg.holes[h].y).end_line();
+    }
+    if (want_neigh) {
+        RecordWriter neigh(out.neigh, 16 + nt * 32);
+        neigh.integer(static_cast<std::int64_t>(nt)).then_integer(3).end_line();
+        for (std::size_t t = 0; t < nt; ++t) {
+            neigh.integer(static_cast<std::int64_t>(t) + base);
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t s = mesh.neighbours[t][k];
+                neigh.then_integer(s == kNoIndex ? -1 : s + base);
+            }
+            neigh.end_line();
         }
     }
 }
