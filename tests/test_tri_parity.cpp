@@ -8,7 +8,9 @@
 
 #include "support/run_command.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -213,6 +215,36 @@ TEST_CASE("ccm tri parity: the automatic Steiner budget lets a small input refin
     CHECK(records(dir + "/sq.1.node").size() > 30000);
     r = run_command(tri("-pq20.7a0.00002S10080 " + shell_quote(dir + "/sq.poly")), true);
     CHECK(r.output.find("budget of 10080 was exhausted") != std::string::npos);
+}
+
+TEST_CASE("ccm tri parity: 10,000 random crossing segments in a box finish at -pq20.7", "[tri_parity][slow]") {
+    // Like the debug2 input of an independent CDT library's suite (Triangle finishes it): seeded
+    // random segments up to 100 long in a 1000 x 1000 box, crossing each other ~76,000 times.
+    // The automatic Steiner budget must not stop the refinement (docs/tri.md).
+    const std::string dir = ccm_test::make_temp_dir("tri_parity_debug2");
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const int n = 10000;
+    std::ostringstream poly;
+    poly.precision(17);
+    poly << 4 + 2 * n << " 2 0 0\n1 0 0\n2 1000 0\n3 1000 1000\n4 0 1000\n";
+    for (int i = 0; i < n; ++i) {
+        const double x = 1000 * unit(rng), y = 1000 * unit(rng), angle = 6.283185307179586 * unit(rng), length = 100 * unit(rng);
+        const double x2 = std::clamp(x + length * std::cos(angle), 0.0, 1000.0), y2 = std::clamp(y + length * std::sin(angle), 0.0, 1000.0);
+        poly << 5 + 2 * i << " " << x << " " << y << "\n" << 6 + 2 * i << " " << x2 << " " << y2 << "\n";
+    }
+    poly << 4 + n << " 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n";
+    for (int i = 0; i < n; ++i) poly << 5 + i << " " << 5 + 2 * i << " " << 6 + 2 * i << "\n";
+    poly << "0\n";
+    write(dir + "/d.poly", poly.str());
+    const auto r = run_command(tri("-pq20.7V " + shell_quote(dir + "/d.poly")), true);
+    INFO(r.output.substr(0, 2000));
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.output.find("budget") == std::string::npos);
+    CHECK(r.output.find("crossing vertices") != std::string::npos);
+    std::vector<double> header;
+    records(dir + "/d.1.node", &header);
+    CHECK(header.at(0) > 20000 + 50000);  // the input, the crossings and the Steiner points
 }
 
 #endif  // CCM_EXE
