@@ -7,7 +7,10 @@
 
 #include "support/run_command.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <random>
+#include <vector>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -140,6 +143,48 @@ TEST_CASE("ccm tri: hostile files give an error naming file and line, and write 
     CHECK(run_command(ccm("-pr " + shell_quote(dir + "/empty.poly")), true).exit_code == 1);  // -r: no empty.ele
     CHECK(run_command(ccm("-q99 " + shell_quote(dir + "/empty.node")), true).exit_code == 2);
     CHECK(run_command(ccm(shell_quote(dir + "/empty.poly")), true).exit_code == 2);
+}
+
+TEST_CASE("ccm tri: coordinates are written exactly as printf's %.17g", "[tri_cli]") {
+    // The .node writer formats reals by hand (tri_files.cpp, write_g17) for speed; its text must
+    // be printf's. Seeded random vertices of every magnitude the fast path takes and beyond it
+    // (to_chars), halves and ties, powers of ten and their neighbours, negatives; the input is
+    // written with %.17g too, so the values read back are the same doubles.
+    const std::string dir = ccm_test::make_temp_dir("tri_cli_g17");
+    std::mt19937_64 rng(17);
+    std::vector<double> values = {0.001, 0.1, 0.5, 1, 10, 123.456, 4096, 0.30000000000000004, 9007199254740991.0,
+                                  9007199254740992.0, 1e16, 99999999999999999.0, 1e-4, 1.5e40, 2.5, 0.125};
+    for (int i = 0; i < 6000; ++i) {
+        const int mode = i % 4;
+        double v = 0;
+        if (mode == 0) v = std::uniform_real_distribution<double>(0, 5000)(rng);
+        if (mode == 1) v = std::ldexp(std::uniform_real_distribution<double>(0.5, 1)(rng), static_cast<int>(rng() % 120) - 60);
+        if (mode == 2) v = static_cast<double>(rng() % 100000) / static_cast<double>(1 + rng() % 1000);
+        if (mode == 3) v = std::nextafter(std::pow(10.0, static_cast<int>(rng() % 24) - 5), (rng() & 1) ? 0.0 : 1e300);
+        values.push_back((rng() & 1) ? -v : v);
+    }
+    // Pairs as (x, y) with a distinct third coordinate pattern so no two vertices coincide.
+    std::string node = std::to_string(values.size()) + " 2 0 0\n";
+    char line[128];
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        std::snprintf(line, sizeof line, "%zu %.17g %.17g\n", i + 1, values[i], values[(i * 7919 + 1) % values.size()]);
+        node += line;
+    }
+    write(dir + "/g.node", node);
+    const auto r = run_command(ccm("-Q " + shell_quote(dir + "/g.node")), true);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    std::istringstream out(slurp(dir + "/g.1.node"));
+    std::string header;
+    std::getline(out, header);
+    std::size_t checked = 0;
+    for (std::string got; std::getline(out, got) && checked < values.size(); ++checked) {
+        std::snprintf(line, sizeof line, "%zu  %.17g  %.17g  ", checked + 1, values[checked],
+                      values[(checked * 7919 + 1) % values.size()]);
+        INFO("vertex " << checked + 1);
+        CHECK(got.rfind(line, 0) == 0);
+    }
+    CHECK(checked == values.size());
 }
 
 #endif  // CCM_EXE

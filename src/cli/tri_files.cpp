@@ -296,9 +296,77 @@ Status parse_area(const std::string& name, const std::string& text, std::size_t 
 
 namespace {
 
+/// m * t as a 128-bit number (hi, lo), from 32-bit halves (standard C++ has no 128-bit type).
+void multiply_64x64(std::uint64_t m, std::uint64_t t, std::uint64_t& hi, std::uint64_t& lo) {
+    const std::uint64_t m_lo = m & 0xffffffffu, m_hi = m >> 32, t_lo = t & 0xffffffffu, t_hi = t >> 32;
+    const std::uint64_t p0 = m_lo * t_lo, p1 = m_lo * t_hi, p2 = m_hi * t_lo, p3 = m_hi * t_hi;
+    const std::uint64_t mid = (p0 >> 32) + (p1 & 0xffffffffu) + (p2 & 0xffffffffu);
+    lo = (mid << 32) | (p0 & 0xffffffffu);
+    hi = p3 + (p1 >> 32) + (p2 >> 32) + (mid >> 32);
+}
+
+/// Writes v as printf's "%.17g" does and returns the end (room for 32 characters), for the
+/// magnitudes mesh coordinates have, [1e-3, 2^53): there v = m / 2^s exactly (m < 2^53, s in
+/// 1..63), so its 17 significant digits N = v * 10^p (p = 16 - X, X its decimal exponent, 0 <= p
+/// <= 19) are m * 10^p / 2^s rounded half to even — exact in 128-bit integer arithmetic — and
+/// %g prints them in fixed notation (X in -3..15) without trailing zeros. Other magnitudes, zero
+/// and non-finite values go to std::to_chars (the same text, slower: it handles every case).
+char* write_g17(char* at, char* end, double v) {
+    const double a = std::fabs(v);
+    if (!(a >= 1e-3 && a < 9007199254740992.0)) return std::to_chars(at, end, v, std::chars_format::general, 17).ptr;
+    int binary_exponent = 0;
+    const double fraction = std::frexp(a, &binary_exponent);  // a = fraction * 2^e, fraction in [0.5, 1)
+    const std::uint64_t m = static_cast<std::uint64_t>(std::ldexp(fraction, 53));
+    const int s = 53 - binary_exponent;
+    if (s < 1 || s > 63) return std::to_chars(at, end, v, std::chars_format::general, 17).ptr;
+    static constexpr std::uint64_t kPow10[20] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull,
+                                                 10000000ull, 100000000ull, 1000000000ull, 10000000000ull,
+                                                 100000000000ull, 1000000000000ull, 10000000000000ull,
+                                                 100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+                                                 100000000000000000ull, 1000000000000000000ull,
+                                                 10000000000000000000ull};
+    // A guess at the decimal exponent from the binary one (log10(2) = 0.30103), off by at most one
+    // and corrected below.
+    int x = static_cast<int>(std::floor((binary_exponent - 1) * 0.30102999566398120));
+    std::uint64_t n = 0;
+    for (int attempt = 0;; ++attempt) {
+        const int p = 16 - x;
+        if (attempt == 4 || p < 0 || p > 19) return std::to_chars(at, end, v, std::chars_format::general, 17).ptr;
+        std::uint64_t hi = 0, lo = 0;
+        multiply_64x64(m, kPow10[p], hi, lo);
+        n = (lo >> s) | (hi << (64 - s));  // s in 1..63; the quotient fits (it is below 10^18)
+        const std::uint64_t rest = lo & ((std::uint64_t{1} << s) - 1), half = std::uint64_t{1} << (s - 1);
+        if ((hi >> s) != 0) n = ~std::uint64_t{0};  // far too large: x was too small
+        else if (rest > half || (rest == half && (n & 1))) ++n;
+        if (n >= kPow10[17]) ++x;
+        else if (n < kPow10[16]) --x;
+        else break;
+    }
+    char digits[17];
+    for (int i = 16; i >= 0; --i, n /= 10) digits[i] = static_cast<char>('0' + n % 10);
+    if (v < 0) *at++ = '-';
+    int last = 16;  // the last digit kept: trailing zeros after the point go
+    while (last > std::max(x, 0) && digits[last] == '0') --last;
+    if (x >= 0) {
+        std::memcpy(at, digits, static_cast<std::size_t>(x) + 1);
+        at += x + 1;
+        if (last > x) {
+            *at++ = '.';
+            std::memcpy(at, digits + x + 1, static_cast<std::size_t>(last - x));
+            at += last - x;
+        }
+    } else {
+        *at++ = '0';
+        *at++ = '.';
+        for (int i = 0; i < -x - 1; ++i) *at++ = '0';
+        std::memcpy(at, digits, static_cast<std::size_t>(last) + 1);
+        at += last + 1;
+    }
+    return at;
+}
+
 /// Appends Triangle's text records to a string: integers, and reals as "  %.17g" would print
-/// them (std::to_chars with a precision prints as printf does, without its locale and its
-/// multi-precision path, several times faster), numbers separated by two spaces. Writes into
+/// them (write_g17), numbers separated by two spaces. Writes into
 /// spare capacity through a pointer (one size check a number, no call per piece); the string
 /// has its final length once the writer is gone.
 class RecordWriter {
@@ -327,7 +395,7 @@ public:
         room(40);  // two spaces, sign, 17 digits, point, "e-308"
         *at_++ = ' ';
         *at_++ = ' ';
-        at_ = std::to_chars(at_, end_, v, std::chars_format::general, 17).ptr;
+        at_ = write_g17(at_, end_, v);
         return *this;
     }
     RecordWriter& text(const std::string& s) {
