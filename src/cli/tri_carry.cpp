@@ -19,24 +19,32 @@ namespace {
 
 double orient(Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); }
 
-// The constrained edges around every vertex (CSR).
+// The constrained edges around every vertex (CSR), each vertex's neighbours in increasing order
+// (segment_chain breaks ties by that order). Counting sort: every edge is taken once, from the
+// triangle on its boundary side or the lower-numbered of its two triangles.
 struct ConstrainedAdjacency {
     std::vector<std::uint32_t> offsets, targets;
     explicit ConstrainedAdjacency(const TriMesh& m) {
-        std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-        for (std::size_t t = 0; t < m.triangles.size(); ++t)
-            for (int k = 0; k < 3; ++k)
-                if (m.constrained[t][k]) {
-                    const std::uint32_t a = m.triangles[t][(k + 1) % 3], b = m.triangles[t][(k + 2) % 3];
-                    pairs.push_back({a, b});
-                    pairs.push_back({b, a});
-                }
-        std::sort(pairs.begin(), pairs.end());
-        pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
         offsets.assign(m.vertices.size() + 1, 0);
-        for (const auto& p : pairs) ++offsets[p.first + 1];
+        const auto for_each_edge = [&m](auto&& visit) {
+            for (std::uint32_t t = 0; t < m.triangles.size(); ++t)
+                for (int k = 0; k < 3; ++k)
+                    if (m.constrained[t][k] && (m.neighbours[t][k] == kNoIndex || m.neighbours[t][k] > t))
+                        visit(m.triangles[t][(k + 1) % 3], m.triangles[t][(k + 2) % 3]);
+        };
+        for_each_edge([&](std::uint32_t a, std::uint32_t b) {
+            ++offsets[a + 1];
+            ++offsets[b + 1];
+        });
         for (std::size_t v = 0; v < m.vertices.size(); ++v) offsets[v + 1] += offsets[v];
-        for (const auto& p : pairs) targets.push_back(p.second);
+        targets.resize(offsets.back());
+        std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+        for_each_edge([&](std::uint32_t a, std::uint32_t b) {
+            targets[fill[a]++] = b;
+            targets[fill[b]++] = a;
+        });
+        for (std::size_t v = 0; v < m.vertices.size(); ++v)
+            std::sort(targets.begin() + offsets[v], targets.begin() + offsets[v + 1]);
     }
 };
 
@@ -75,8 +83,9 @@ std::vector<std::uint32_t> segment_chain(const TriMesh& m, const ConstrainedAdja
     return cur == b ? chain : std::vector<std::uint32_t>{};
 }
 
-// The triangle of `m` containing p (walking from `hint`, else scanning), with barycentric weights.
-std::uint32_t locate(const TriMesh& m, Vec2 p, std::uint32_t hint, std::array<double, 3>& w) {
+}  // namespace
+
+std::uint32_t locate_triangle(const TriMesh& m, Vec2 p, std::uint32_t hint, std::array<double, 3>& w) {
     const auto weights = [&](std::uint32_t t, std::array<double, 3>& out) {
         const auto& v = m.triangles[t];
         const double area = orient(m.vertices[v[0]], m.vertices[v[1]], m.vertices[v[2]]);
@@ -109,6 +118,8 @@ std::uint32_t locate(const TriMesh& m, Vec2 p, std::uint32_t hint, std::array<do
     }
     return best;
 }
+
+namespace {
 
 // Attributes of the initial triangulation's vertices: the input's, and for crossing vertices the
 // linear interpolation along an input segment through them.
@@ -149,7 +160,7 @@ void interpolate_attributes(const TriMesh& initial, const TriMesh& mesh, const T
             continue;
         }
         std::array<double, 3> w{};
-        hint = locate(initial, mesh.vertices[v], hint, w);
+        hint = locate_triangle(initial, mesh.vertices[v], hint, w);
         double sum = 0;
         for (double& x : w) sum += (x = std::max(0.0, x));
         const auto& tri = initial.triangles[hint];
@@ -171,7 +182,7 @@ void regional_values(const TriMesh& mesh, const std::vector<TriangleRegion>& reg
     for (std::uint32_t r = 0; r < regions.size(); ++r) {
         const double value = areas ? std::max(0.0, regions[r].max_area) : regions[r].attribute;
         std::array<double, 3> w{};
-        const std::uint32_t start = locate(mesh, regions[r].point, 0, w);
+        const std::uint32_t start = locate_triangle(mesh, regions[r].point, 0, w);
         if (*std::min_element(w.begin(), w.end()) < -1e-9) continue;  // in a hole or outside
         stack.assign(1, start);
         seen_by[start] = r;
@@ -187,6 +198,17 @@ void regional_values(const TriMesh& mesh, const std::vector<TriangleRegion>& reg
             }
         }
     }
+}
+
+std::function<double(Vec2, Vec2, Vec2)> regional_area_bound(const TriMesh& cdt, const std::vector<TriangleRegion>& regions) {
+    std::vector<double> bound;
+    regional_values(cdt, regions, true, bound);
+    std::uint32_t hint = 0;
+    return [cdt, bound, hint](Vec2 a, Vec2 b, Vec2 c) mutable {
+        std::array<double, 3> w{};
+        hint = locate_triangle(cdt, (1.0 / 3.0) * (a + b + c), hint, w);
+        return bound[hint];
+    };
 }
 
 void carry_over(const TriMesh& initial, const TriMesh& mesh, const TriangleInput& input,
@@ -220,7 +242,10 @@ void carry_over(const TriMesh& initial, const TriMesh& mesh, const TriangleInput
         out.vertex_markers[v] = own != 0 ? own : from_segment[v] != 0 ? from_segment[v] : on_boundary[v] ? 1 : 0;
     }
     if (input.attribute_count > 0) interpolate_attributes(initial, mesh, input, vertex_map, out);
-    if (regional) regional_values(mesh, input.regions, false, out.triangle_attributes);
+    if (regional) {
+        regional_values(mesh, input.regions, false, out.triangle_attributes);
+        out.triangle_attribute_count = 1;
+    }
 }
 
 }  // namespace ccm::cli

@@ -9,7 +9,11 @@
 #include "cli/tri_carry.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <limits>
 #include <string_view>
 
 namespace ccm::cli {
@@ -18,28 +22,48 @@ namespace {
 constexpr std::int64_t kMaxCount = std::int64_t{1} << 26;  // vertices, segments or holes per file
 constexpr std::int64_t kMaxAttributes = 1024;
 
+/// A finite number: std::from_chars (no locale, no allocation; correctly rounded as strtod is),
+/// and for what it does not take (a leading '+', hexadecimal) or reads differently (subnormals,
+/// which strtod flags as a range error) the strtod of parse_double, so the accepted set is
+/// parse_double's.
+bool parse_real(std::string_view token, double& v) {
+    double x = 0;
+    const auto r = std::from_chars(token.data(), token.data() + token.size(), x);
+    if (r.ec == std::errc() && r.ptr == token.data() + token.size() && std::isfinite(x) &&
+        (x == 0 || std::fabs(x) >= std::numeric_limits<double>::min())) {
+        v = x;
+        return true;
+    }
+    return parse_double(std::string(token).c_str(), v);
+}
+
+bool parse_integer(std::string_view token, std::int64_t& v) {
+    const auto r = std::from_chars(token.data(), token.data() + token.size(), v);
+    return r.ec == std::errc() && r.ptr == token.data() + token.size() && !token.empty();
+}
+
 /// Splits a text into records: whitespace-separated tokens of a line, '#' to end of line a
-/// comment, blank lines skipped.
+/// comment, blank lines skipped. Tokens are views into the text.
 class Records {
 public:
     Records(const std::string& name, const std::string& text) : name_(name), text_(text) {}
 
-    bool next(std::vector<std::string>& tokens) {
+    bool next(std::vector<std::string_view>& tokens) {
         tokens.clear();
-        while (pos_ < text_.size()) {
-            std::size_t end = text_.find('\n', pos_);
-            if (end == std::string::npos) end = text_.size();
+        const char* const data = text_.data();
+        const std::size_t size = text_.size();
+        while (pos_ < size) {
+            const void* newline = std::memchr(data + pos_, '\n', size - pos_);
+            const std::size_t end = newline ? static_cast<std::size_t>(static_cast<const char*>(newline) - data) : size;
             ++line_;
-            std::string_view line(text_.data() + pos_, end - pos_);
+            std::size_t i = pos_;
             pos_ = end + 1;
-            const std::size_t hash = line.find('#');
-            if (hash != std::string_view::npos) line = line.substr(0, hash);
-            std::size_t i = 0;
-            while (i < line.size()) {
-                while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r' || line[i] == ',')) ++i;
+            while (i < end) {
+                while (i < end && is_separator(data[i])) ++i;
+                if (i < end && data[i] == '#') break;  // a comment to the end of the line
                 std::size_t j = i;
-                while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r' && line[j] != ',') ++j;
-                if (j > i) tokens.emplace_back(line.substr(i, j - i));
+                while (j < end && !is_separator(data[j]) && data[j] != '#') ++j;
+                if (j > i) tokens.emplace_back(data + i, j - i);
                 i = j;
             }
             if (!tokens.empty()) return true;
@@ -50,15 +74,17 @@ public:
     Status error(const std::string& what) const {
         return Status::error(StatusCode::decode_error, name_ + ":" + std::to_string(line_) + ": " + what);
     }
-    Status integer(const std::string& token, std::int64_t& v, const char* what) const {
-        if (!parse_int(token.c_str(), v)) return error(std::string("expected an integer for ") + what + ", got '" + token + "'");
+    Status integer(std::string_view token, std::int64_t& v, const char* what) const {
+        if (!parse_integer(token, v))
+            return error(std::string("expected an integer for ") + what + ", got '" + std::string(token) + "'");
         return Status::success();
     }
-    Status real(const std::string& token, double& v, const char* what) const {
-        if (!parse_double(token.c_str(), v)) return error(std::string("expected a finite number for ") + what + ", got '" + token + "'");
+    Status real(std::string_view token, double& v, const char* what) const {
+        if (!parse_real(token, v))
+            return error(std::string("expected a finite number for ") + what + ", got '" + std::string(token) + "'");
         return Status::success();
     }
-    Status count(const std::string& token, std::int64_t& v, const char* what) const {
+    Status count(std::string_view token, std::int64_t& v, const char* what) const {
         Status st = integer(token, v, what);
         if (!st) return st;
         if (v < 0) return error(std::string("negative ") + what);
@@ -67,6 +93,8 @@ public:
     }
 
 private:
+    static bool is_separator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == ','; }
+
     const std::string& name_;
     const std::string& text_;
     std::size_t pos_ = 0;
@@ -80,7 +108,7 @@ private:
     } while (0)
 
 /// Reads the vertex section (header already split into `header`).
-Status read_vertices(Records& rec, const std::vector<std::string>& header, TriangleInput& out) {
+Status read_vertices(Records& rec, const std::vector<std::string_view>& header, TriangleInput& out) {
     if (header.size() < 1) return rec.error("missing vertex count");
     std::int64_t n = 0, dim = 2, nattr = 0, nmark = 0;
     CCM_TRY(rec.count(header[0], n, "vertices"));
@@ -93,7 +121,7 @@ Status read_vertices(Records& rec, const std::vector<std::string>& header, Trian
     out.attribute_count = static_cast<std::size_t>(nattr);
     out.has_vertex_markers = nmark == 1;
     out.pslg.vertices.reserve(static_cast<std::size_t>(std::min<std::int64_t>(n, 1 << 20)));
-    std::vector<std::string> tok;
+    std::vector<std::string_view> tok;
     for (std::int64_t i = 0; i < n; ++i) {
         if (!rec.next(tok)) return rec.error("expected " + std::to_string(n) + " vertices, found " + std::to_string(i));
         if (static_cast<std::int64_t>(tok.size()) < 3 + nattr + nmark)
@@ -126,7 +154,7 @@ Status read_vertices(Records& rec, const std::vector<std::string>& header, Trian
 Status parse_node(const std::string& name, const std::string& text, TriangleInput& out) {
     out = TriangleInput{};
     Records rec(name, text);
-    std::vector<std::string> header;
+    std::vector<std::string_view> header;
     if (!rec.next(header)) return rec.error("empty file (expected '<#vertices> 2 <#attributes> <#markers>')");
     return read_vertices(rec, header, out);
 }
@@ -135,7 +163,7 @@ Status parse_poly(const std::string& name, const std::string& text, const std::s
                   const std::string* node_text, TriangleInput& out) {
     out = TriangleInput{};
     Records rec(name, text);
-    std::vector<std::string> tok;
+    std::vector<std::string_view> tok;
     if (!rec.next(tok)) return rec.error("empty file (expected '<#vertices> 2 <#attributes> <#markers>')");
     std::int64_t n = 0;
     CCM_TRY(rec.count(tok[0], n, "vertices"));
@@ -195,76 +223,283 @@ Status parse_poly(const std::string& name, const std::string& text, const std::s
     return Status::success();
 }
 
+Status parse_ele(const std::string& name, const std::string& text, int first_vertex, std::size_t vertex_count,
+                 TriangleElements& out) {
+    out = TriangleElements{};
+    Records rec(name, text);
+    std::vector<std::string_view> tok;
+    if (!rec.next(tok)) return rec.error("empty file (expected '<#triangles> <nodes per triangle> <#attributes>')");
+    std::int64_t n = 0, corners = 3, nattr = 0;
+    CCM_TRY(rec.count(tok[0], n, "triangles"));
+    if (tok.size() > 1) CCM_TRY(rec.integer(tok[1], corners, "the nodes per triangle"));
+    if (corners != 3 && corners != 6) return rec.error("the nodes per triangle must be 3 or 6");
+    if (tok.size() > 2) CCM_TRY(rec.count(tok[2], nattr, "attributes"));
+    if (nattr > kMaxAttributes) return rec.error("too many attributes");
+    out.attribute_count = static_cast<std::size_t>(nattr);
+    const std::int64_t nv = static_cast<std::int64_t>(vertex_count);
+    std::int64_t first = 0;
+    for (std::int64_t i = 0; i < n; ++i) {
+        if (!rec.next(tok)) return rec.error("expected " + std::to_string(n) + " triangles, found " + std::to_string(i));
+        if (static_cast<std::int64_t>(tok.size()) < 1 + corners + nattr)
+            return rec.error("triangle line needs a number, " + std::to_string(corners) + " nodes" + (nattr ? " and attributes" : ""));
+        std::int64_t number = 0;
+        CCM_TRY(rec.integer(tok[0], number, "the triangle number"));
+        if (i == 0 && number != 0 && number != 1) return rec.error("the first triangle must be numbered 0 or 1");
+        if (i == 0) first = number;
+        if (number != first + i) return rec.error("triangle numbers must be consecutive (expected " + std::to_string(first + i) + ")");
+        std::array<std::uint32_t, 3> tri{};
+        for (int k = 0; k < 3; ++k) {
+            std::int64_t v = 0;
+            CCM_TRY(rec.integer(tok[1 + k], v, "a node"));
+            if (v < first_vertex || v >= first_vertex + nv)
+                return rec.error("node out of range (vertices are " + std::to_string(first_vertex) + ".." +
+                                 std::to_string(first_vertex + nv - 1) + ")");
+            tri[k] = static_cast<std::uint32_t>(v - first_vertex);
+        }
+        if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0]) return rec.error("a triangle repeats a node");
+        out.triangles.push_back(tri);
+        for (std::int64_t a = 0; a < nattr; ++a) {
+            double value = 0;
+            CCM_TRY(rec.real(tok[1 + corners + a], value, "an attribute"));
+            out.attributes.push_back(value);
+        }
+    }
+    return Status::success();
+}
+
+Status parse_area(const std::string& name, const std::string& text, std::size_t triangle_count,
+                  std::vector<double>& max_areas) {
+    max_areas.clear();
+    Records rec(name, text);
+    std::vector<std::string_view> tok;
+    if (!rec.next(tok)) return rec.error("empty file (expected '<#triangles>')");
+    std::int64_t n = 0, first = 0;
+    CCM_TRY(rec.count(tok[0], n, "triangles"));
+    if (n != static_cast<std::int64_t>(triangle_count))
+        return rec.error(std::to_string(n) + " triangles, but the .ele file has " + std::to_string(triangle_count));
+    std::vector<double> areas;
+    for (std::int64_t i = 0; i < n; ++i) {
+        if (!rec.next(tok)) return rec.error("expected " + std::to_string(n) + " triangles, found " + std::to_string(i));
+        if (tok.size() < 2) return rec.error("area line needs a triangle number and a maximum area");
+        std::int64_t number = 0;
+        CCM_TRY(rec.integer(tok[0], number, "the triangle number"));
+        if (i == 0 && number != 0 && number != 1) return rec.error("the first triangle must be numbered 0 or 1");
+        if (i == 0) first = number;
+        if (number != first + i) return rec.error("triangle numbers must be consecutive (expected " + std::to_string(first + i) + ")");
+        double area = 0;
+        CCM_TRY(rec.real(tok[1], area, "the maximum area"));
+        areas.push_back(std::max(0.0, area));
+    }
+    max_areas = std::move(areas);
+    return Status::success();
+}
+
+namespace {
+
+/// m * t as a 128-bit number (hi, lo), from 32-bit halves (standard C++ has no 128-bit type).
+void multiply_64x64(std::uint64_t m, std::uint64_t t, std::uint64_t& hi, std::uint64_t& lo) {
+    const std::uint64_t m_lo = m & 0xffffffffu, m_hi = m >> 32, t_lo = t & 0xffffffffu, t_hi = t >> 32;
+    const std::uint64_t p0 = m_lo * t_lo, p1 = m_lo * t_hi, p2 = m_hi * t_lo, p3 = m_hi * t_hi;
+    const std::uint64_t mid = (p0 >> 32) + (p1 & 0xffffffffu) + (p2 & 0xffffffffu);
+    lo = (mid << 32) | (p0 & 0xffffffffu);
+    hi = p3 + (p1 >> 32) + (p2 >> 32) + (mid >> 32);
+}
+
+/// Writes v as printf's "%.17g" does and returns the end (room for 32 characters), for the
+/// magnitudes mesh coordinates have, [1e-3, 2^53): there v = m / 2^s exactly (m < 2^53, s in
+/// 1..63), so its 17 significant digits N = v * 10^p (p = 16 - X, X its decimal exponent, 0 <= p
+/// <= 19) are m * 10^p / 2^s rounded half to even — exact in 128-bit integer arithmetic — and
+/// %g prints them in fixed notation (X in -3..15) without trailing zeros. Other magnitudes, zero
+/// and non-finite values go to std::to_chars (the same text, slower: it handles every case).
+char* write_g17(char* at, char* end, double v) {
+    const double a = std::fabs(v);
+    if (!(a >= 1e-3 && a < 9007199254740992.0)) return std::to_chars(at, end, v, std::chars_format::general, 17).ptr;
+    int binary_exponent = 0;
+    const double fraction = std::frexp(a, &binary_exponent);  // a = fraction * 2^e, fraction in [0.5, 1)
+    const std::uint64_t m = static_cast<std::uint64_t>(std::ldexp(fraction, 53));
+    const int s = 53 - binary_exponent;
+    if (s < 1 || s > 63) return std::to_chars(at, end, v, std::chars_format::general, 17).ptr;
+    static constexpr std::uint64_t kPow10[20] = {1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull,
+                                                 10000000ull, 100000000ull, 1000000000ull, 10000000000ull,
+                                                 100000000000ull, 1000000000000ull, 10000000000000ull,
+                                                 100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+                                                 100000000000000000ull, 1000000000000000000ull,
+                                                 10000000000000000000ull};
+    // A guess at the decimal exponent from the binary one (log10(2) = 0.30103), off by at most one
+    // and corrected below.
+    int x = static_cast<int>(std::floor((binary_exponent - 1) * 0.30102999566398120));
+    std::uint64_t n = 0;
+    for (int attempt = 0;; ++attempt) {
+        const int p = 16 - x;
+        if (attempt == 4 || p < 0 || p > 19) return std::to_chars(at, end, v, std::chars_format::general, 17).ptr;
+        std::uint64_t hi = 0, lo = 0;
+        multiply_64x64(m, kPow10[p], hi, lo);
+        n = (lo >> s) | (hi << (64 - s));  // s in 1..63; the quotient fits (it is below 10^18)
+        const std::uint64_t rest = lo & ((std::uint64_t{1} << s) - 1), half = std::uint64_t{1} << (s - 1);
+        if ((hi >> s) != 0) n = ~std::uint64_t{0};  // far too large: x was too small
+        else if (rest > half || (rest == half && (n & 1))) ++n;
+        if (n >= kPow10[17]) ++x;
+        else if (n < kPow10[16]) --x;
+        else break;
+    }
+    char digits[17];
+    for (int i = 16; i >= 0; --i, n /= 10) digits[i] = static_cast<char>('0' + n % 10);
+    if (v < 0) *at++ = '-';
+    int last = 16;  // the last digit kept: trailing zeros after the point go
+    while (last > std::max(x, 0) && digits[last] == '0') --last;
+    if (x >= 0) {
+        std::memcpy(at, digits, static_cast<std::size_t>(x) + 1);
+        at += x + 1;
+        if (last > x) {
+            *at++ = '.';
+            std::memcpy(at, digits + x + 1, static_cast<std::size_t>(last - x));
+            at += last - x;
+        }
+    } else {
+        *at++ = '0';
+        *at++ = '.';
+        for (int i = 0; i < -x - 1; ++i) *at++ = '0';
+        std::memcpy(at, digits, static_cast<std::size_t>(last) + 1);
+        at += last + 1;
+    }
+    return at;
+}
+
+/// Appends Triangle's text records to a string: integers, and reals as "  %.17g" would print
+/// them (write_g17), numbers separated by two spaces. Writes into
+/// spare capacity through a pointer (one size check a number, no call per piece); the string
+/// has its final length once the writer is gone.
+class RecordWriter {
+public:
+    RecordWriter(std::string& out, std::size_t expected_bytes) : out_(out) {
+        out_.clear();
+        grow(expected_bytes);
+    }
+    ~RecordWriter() { out_.resize(static_cast<std::size_t>(at_ - out_.data())); }
+    RecordWriter(const RecordWriter&) = delete;
+    RecordWriter& operator=(const RecordWriter&) = delete;
+
+    RecordWriter& integer(std::int64_t v) {
+        room(24);
+        at_ = std::to_chars(at_, end_, v).ptr;
+        return *this;
+    }
+    RecordWriter& then_integer(std::int64_t v) {
+        room(26);
+        *at_++ = ' ';
+        *at_++ = ' ';
+        at_ = std::to_chars(at_, end_, v).ptr;
+        return *this;
+    }
+    RecordWriter& then_real(double v) {
+        room(40);  // two spaces, sign, 17 digits, point, "e-308"
+        *at_++ = ' ';
+        *at_++ = ' ';
+        at_ = write_g17(at_, end_, v);
+        return *this;
+    }
+    RecordWriter& text(const std::string& s) {
+        room(s.size());
+        std::memcpy(at_, s.data(), s.size());
+        at_ += s.size();
+        return *this;
+    }
+    RecordWriter& end_line() {
+        room(1);
+        *at_++ = '\n';
+        return *this;
+    }
+
+private:
+    void room(std::size_t n) {
+        if (static_cast<std::size_t>(end_ - at_) < n) grow(2 * out_.size() + n + 256);
+    }
+    void grow(std::size_t size) {
+        const std::size_t used = at_ ? static_cast<std::size_t>(at_ - out_.data()) : 0;
+        out_.resize(std::max(size, used));
+        at_ = out_.data() + used;
+        end_ = out_.data() + out_.size();
+    }
+
+    std::string& out_;
+    char* at_ = nullptr;
+    char* end_ = nullptr;
+};
+
+}  // namespace
+
 void format_outputs(const TriMesh& mesh, const TriangleInput& input, const TriangleCarry& carry, int first,
                     bool want_edge, bool want_neigh, bool want_poly, TriangleOutput& out) {
-    const std::size_t nv = mesh.vertices.size(), nt = mesh.triangles.size();
-    char buf[128];
-    auto append_number = [&](std::string& s, double v) {
-        std::snprintf(buf, sizeof buf, "  %.17g", v);
-        s += buf;
-    };
-    // .node
-    std::string& node = out.node;
-    node = std::to_string(nv) + "  2  " + std::to_string(input.attribute_count) + "  1\n";
+    const std::size_t nv = mesh.vertices.size(), nt = mesh.triangles.size(), nva = input.attribute_count;
+    const std::int64_t base = first;
+    // .node: number, x, y, attributes, marker.
+    RecordWriter node(out.node, 64 + nv * (52 + 25 * nva));
+    node.integer(static_cast<std::int64_t>(nv)).then_integer(2).then_integer(static_cast<std::int64_t>(nva)).then_integer(1).end_line();
     for (std::size_t v = 0; v < nv; ++v) {
-        node += std::to_string(v + first);
-        append_number(node, mesh.vertices[v].x);
-        append_number(node, mesh.vertices[v].y);
-        for (std::size_t a = 0; a < input.attribute_count; ++a)
-            append_number(node, v < carry.vertex_attributes.size() ? carry.vertex_attributes[v][a] : 0.0);
-        node += "  " + std::to_string(v < carry.vertex_markers.size() ? carry.vertex_markers[v] : 0) + "\n";
+        node.integer(static_cast<std::int64_t>(v) + base).then_real(mesh.vertices[v].x).then_real(mesh.vertices[v].y);
+        for (std::size_t a = 0; a < nva; ++a) node.then_real(v < carry.vertex_attributes.size() ? carry.vertex_attributes[v][a] : 0.0);
+        node.then_integer(v < carry.vertex_markers.size() ? carry.vertex_markers[v] : 0).end_line();
     }
-    // .ele
-    std::string& ele = out.ele;
-    const bool regional = carry.triangle_attributes.size() == nt && nt > 0;
-    ele = std::to_string(nt) + "  3  " + (regional ? "1" : "0") + "\n";
+    // .ele: number, three corners, triangle attributes.
+    const std::size_t na =
+        nt > 0 && carry.triangle_attributes.size() == nt * carry.triangle_attribute_count ? carry.triangle_attribute_count : 0;
+    RecordWriter ele(out.ele, 64 + nt * (32 + 25 * na));
+    ele.integer(static_cast<std::int64_t>(nt)).then_integer(3).then_integer(static_cast<std::int64_t>(na)).end_line();
     for (std::size_t t = 0; t < nt; ++t) {
-        ele += std::to_string(t + first) + "  " + std::to_string(mesh.triangles[t][0] + first) + "  " +
-               std::to_string(mesh.triangles[t][1] + first) + "  " + std::to_string(mesh.triangles[t][2] + first);
-        if (regional) append_number(ele, carry.triangle_attributes[t]);
-        ele += "\n";
+        const auto& v = mesh.triangles[t];
+        ele.integer(static_cast<std::int64_t>(t) + base).then_integer(v[0] + base).then_integer(v[1] + base).then_integer(v[2] + base);
+        for (std::size_t a = 0; a < na; ++a) ele.then_real(carry.triangle_attributes[t * na + a]);
+        ele.end_line();
     }
-    // Edges, each once, with boundary markers; constrained ones for .poly.
-    std::string edges, segments;
-    std::size_t ne = 0, nseg = 0;
-    for (std::size_t t = 0; t < nt; ++t)
-        for (int k = 0; k < 3; ++k) {
-            const std::uint32_t s = mesh.neighbours[t][k];
-            if (s != kNoIndex && s < t) continue;
-            const std::uint32_t a = mesh.triangles[t][(k + 1) % 3], b = mesh.triangles[t][(k + 2) % 3];
-            // An edge on an input segment has its marker; other boundary edges 1, the rest 0.
-            const auto found = carry.segment_markers.find(edge_key(a, b));
-            std::int64_t marker = found != carry.segment_markers.end() ? found->second : 0;
-            if (marker == 0 && s == kNoIndex) marker = 1;
-            const std::string body = std::to_string(a + first) + "  " + std::to_string(b + first) + "  " + std::to_string(marker) + "\n";
-            if (want_edge) edges += std::to_string(ne + first) + "  " + body;
-            ++ne;
-            if (want_poly && mesh.constrained[t][k]) {
-                segments += std::to_string(nseg + first) + "  " + body;
-                ++nseg;
-            }
-        }
-    if (want_edge) out.edge = std::to_string(ne) + "  1\n" + edges;
-    if (want_poly) {
-        out.poly = "0  2  " + std::to_string(input.attribute_count) + "  1\n" + std::to_string(nseg) + "  1\n" + segments;
-        out.poly += std::to_string(input.pslg.holes.size()) + "\n";
-        for (std::size_t h = 0; h < input.pslg.holes.size(); ++h) {
-            out.poly += std::to_string(h + first);
-            append_number(out.poly, input.pslg.holes[h].x);
-            append_number(out.poly, input.pslg.holes[h].y);
-            out.poly += "\n";
-        }
-    }
-    if (want_neigh) {
-        std::string& ng = out.neigh;
-        ng = std::to_string(nt) + "  3\n";
-        for (std::size_t t = 0; t < nt; ++t) {
-            ng += std::to_string(t + first);
+    // Edges, each once, with boundary markers; the constrained ones are the .poly's segments.
+    std::string edge_lines, segment_lines;
+    std::int64_t ne = 0, nseg = 0;
+    {  // the writers give the strings their length when they go
+        RecordWriter edges(edge_lines, want_edge ? 16 + nt * 40 : 0), segments(segment_lines, want_poly ? 16 + nt * 8 : 0);
+        for (std::size_t t = 0; t < nt; ++t)
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t s = mesh.neighbours[t][k];
-                ng += "  " + (s == kNoIndex ? std::string("-1") : std::to_string(s + first));
+                if (s != kNoIndex && s < t) continue;
+                const bool segment = want_poly && mesh.constrained[t][k];
+                if (!want_edge && !segment) {
+                    ++ne;
+                    continue;
+                }
+                const std::uint32_t a = mesh.triangles[t][(k + 1) % 3], b = mesh.triangles[t][(k + 2) % 3];
+                // An edge on an input segment has its marker; other boundary edges 1, the rest 0.
+                const auto found = carry.segment_markers.find(edge_key(a, b));
+                std::int64_t marker = found != carry.segment_markers.end() ? found->second : 0;
+                if (marker == 0 && s == kNoIndex) marker = 1;
+                if (want_edge) edges.integer(ne + base).then_integer(a + base).then_integer(b + base).then_integer(marker).end_line();
+                ++ne;
+                if (segment) {
+                    segments.integer(nseg + base).then_integer(a + base).then_integer(b + base).then_integer(marker).end_line();
+                    ++nseg;
+                }
             }
-            ng += "\n";
+    }
+    if (want_edge) {
+        RecordWriter(out.edge, 16 + edge_lines.size()).integer(ne).then_integer(1).end_line().text(edge_lines);
+    }
+    if (want_poly) {
+        RecordWriter poly(out.poly, 64 + segment_lines.size() + 60 * input.pslg.holes.size());
+        poly.integer(0).then_integer(2).then_integer(static_cast<std::int64_t>(nva)).then_integer(1).end_line();
+        poly.integer(nseg).then_integer(1).end_line();
+        poly.text(segment_lines);
+        poly.integer(static_cast<std::int64_t>(input.pslg.holes.size())).end_line();
+        for (std::size_t h = 0; h < input.pslg.holes.size(); ++h)
+            poly.integer(static_cast<std::int64_t>(h) + base).then_real(input.pslg.holes[h].x).then_real(input.pslg.holes[h].y).end_line();
+    }
+    if (want_neigh) {
+        RecordWriter neigh(out.neigh, 16 + nt * 32);
+        neigh.integer(static_cast<std::int64_t>(nt)).then_integer(3).end_line();
+        for (std::size_t t = 0; t < nt; ++t) {
+            neigh.integer(static_cast<std::int64_t>(t) + base);
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t s = mesh.neighbours[t][k];
+                neigh.then_integer(s == kNoIndex ? -1 : s + base);
+            }
+            neigh.end_line();
         }
     }
 }
