@@ -24,6 +24,10 @@ struct LsdOptions {
     double log_eps = 0.0;               ///< detection threshold: -log10(NFA) > log_eps
     double density_threshold = 0.7;     ///< minimal density of region points in the rectangle
     int n_bins = 1024;                  ///< bins in the pseudo-ordering of gradient magnitudes
+    /// Colour input (3 or 4 channels) only: detect on the gradient of the colour structure
+    /// tensor (Di Zenzo 1986) instead of the gray image's, so that edges between colours of
+    /// equal luminance are found (docs/lsd.md#colour-edges). Off: LSD 1.6's gray detector.
+    bool color_gradient = false;
     /// Bounds on the input and on the scaled image (a huge `scale` is refused, not allocated).
     Limits limits{};
 };

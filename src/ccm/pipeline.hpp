@@ -34,10 +34,19 @@ enum class Method {
     voronoi,  ///< Duan & Lafarge's Voronoi superpixels (ccm/voronoi.hpp), the paper's baseline
 };
 
+/// Whether LSD reads the colours of a colour image (LsdOptions::color_gradient, Di Zenzo's
+/// colour gradient; docs/lsd.md#colour-edges) or its gray version. No effect on gray input.
+enum class ColorEdges {
+    automatic,  ///< on for the error objective, off for the faithful one (the paper's gray LSD)
+    on,
+    off,
+};
+
 struct PipelineOptions {
     Method method = Method::ccm;
     VoronoiOptions voronoi;  ///< Method::voronoi only (its target_faces is the face count)
-    LsdOptions lsd;
+    LsdOptions lsd;  ///< its color_gradient is set from color_edges
+    ColorEdges color_edges = ColorEdges::automatic;
     PslgOptions pslg;
     TriangulateOptions triangulate;
     RefineOptions refine;
@@ -84,6 +93,7 @@ struct PipelineResult {
     std::int32_t height = 0;
     std::int32_t channels = 0;        ///< of the input image
     std::vector<Segment> segments;    ///< LSD output, in LSD's centre-origin frame
+    bool color_edges = false;         ///< LSD ran on the colour gradient (colour input only)
     Pslg graph;                       ///< G, pixel-corner frame, border included
     PslgReport pslg_report;
     TriMesh triangles;                ///< after refinement
@@ -109,7 +119,7 @@ struct PipelineResult {
 };
 
 /// Runs the pipeline on `image` (any check_view-valid view: gray, gray+alpha, RGB, RGBA; u8, u16
-/// or f32). LSD and the gray nRMS use the gray image (to_gray); for colour input the colours are
+/// or f32). LSD (unless color_edges is on) and the gray nRMS use the gray image (to_gray); for colour input the colours are
 /// fitted per channel as well (nrms_rgb, fit.channels == 3). Deterministic apart from time_ms.
 /// Errors: whatever a stage returns (invalid_argument, limit_exceeded, ...), with the stage named
 /// in the message; internal_error if validation finds a broken guarantee. A refinement that runs

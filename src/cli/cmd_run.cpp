@@ -72,6 +72,9 @@ const char* const kHelpRun =
     "                       than C nRMS % over the merged face                       (8)\n"
     "  --triangles-per-face T  error objective: densify the triangulation to about T\n"
     "                       triangles per face of the largest count             (4.5)\n"
+    "  --color-edges E      colour input: LSD on the colour gradient (Di Zenzo) to find\n"
+    "                       edges between colours of equal luminance: on, off, or auto\n"
+    "                       (on for --objective error, off for faithful)         (auto)\n"
     "  --no-perturb         no perturbation pass in the merge\n"
     "  --max-steiner N      Steiner-point budget of the refinement (0: automatic)  (0)\n"
     "  --lsd-scale S        LSD: image scale before detection                     (0.8)\n"
@@ -167,6 +170,7 @@ std::string json_summary(const std::string& path, const PipelineResult& r, const
     j.key("channels").value(r.channels);
     j.key("method").value(cfg.pipeline.method == Method::voronoi ? "voronoi" : "ccm");
     j.key("segments").value(static_cast<std::int64_t>(r.segments.size()));
+    j.key("color_edges").value(r.color_edges);
     j.key("graph_vertices").value(static_cast<std::int64_t>(r.graph.vertices.size()));
     j.key("graph_edges").value(static_cast<std::int64_t>(r.graph.segments.size()));
     j.key("triangles").value(static_cast<std::int64_t>(r.triangles.triangles.size()));
@@ -643,6 +647,13 @@ int cmd_run(int argc, char** argv) {
             else if (o == "error") p.objective = MergeObjective::error;
             else if (o == "both") cfg.both_objectives = true, p.objective = MergeObjective::error;
             else return usage_error(kName, "--objective needs faithful, error or both, not '" + o + "'");
+        } else if (a == "--color-edges") {
+            if (!value(v)) return usage_error(kName, "--color-edges needs on, off or auto");
+            const std::string e = v;
+            if (e == "on") p.color_edges = ColorEdges::on;
+            else if (e == "off") p.color_edges = ColorEdges::off;
+            else if (e == "auto") p.color_edges = ColorEdges::automatic;
+            else return usage_error(kName, "--color-edges needs on, off or auto, not '" + e + "'");
         } else if (a == "--max-merge-cost") {
             rc = need_double(p.error.max_merge_cost, 0.0, 100.0);
         } else if (a == "--triangles-per-face") {

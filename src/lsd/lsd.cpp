@@ -126,8 +126,10 @@ Status detect_segments(const ImageView& image, const LsdOptions& o, std::vector<
     }
 
     LsdWorkspace::Buffers& ws = workspace.buffers();
+    const bool color = o.color_gradient && image.channels >= 3;
     ScaledRows rows;
-    st = rows.init(image, o, w, h, ws);
+    ColorScaledRows color_rows;
+    st = color ? color_rows.init(image, o, w, h) : rows.init(image, o, w, h, ws);
     if (!st.ok()) return st;
     const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
     if (region) {
@@ -141,7 +143,8 @@ Status detect_segments(const ImageView& image, const LsdOptions& o, std::vector<
     const double p = o.angle_tolerance_deg / 180.0;
     const double cos_prec = std::cos(prec);
     const double rho = o.quant / std::sin(prec);
-    compute_gradient_and_order(rows, w, h, rho, o.n_bins, ws);
+    if (color) compute_color_gradient_and_order(color_rows, w, h, rho, o.n_bins, ws);
+    else compute_gradient_and_order(rows, w, h, rho, o.n_bins, ws);
 
     // Number of tests: (w h)^(5/2) rectangles times 11 precisions (§2.6, §5.1), on the scaled
     // image (docs/lsd.md#number-of-tests). Regions smaller than min_reg_size cannot be meaningful

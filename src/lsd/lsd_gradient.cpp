@@ -82,8 +82,16 @@ void compute_gradient_and_order(ScaledRows& rows, std::int32_t w, std::int32_t h
             used[last + x] = 2;
         }
     }
-    if (defined == 0) return;
+    order_by_gradient(w, h, max_grad, defined, n_bins, ws);
+}
 
+void order_by_gradient(std::int32_t w, std::int32_t h, double max_grad, std::size_t defined,
+                       int n_bins, LsdWorkspace::Buffers& ws) {
+    if (defined == 0) return;
+    const std::size_t sw = static_cast<std::size_t>(w);
+    const std::size_t n = sw * static_cast<std::size_t>(h);
+    const double* modgrad = ws.modgrad.data();
+    const std::uint8_t* used = ws.used.data();
     const std::size_t bins = static_cast<std::size_t>(n_bins);
     const double nb = static_cast<double>(n_bins);
     if (bins > 65536) {

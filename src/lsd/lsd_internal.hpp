@@ -242,6 +242,33 @@ private:
 void compute_gradient_and_order(ScaledRows& rows, std::int32_t w, std::int32_t h, double rho,
                                 int n_bins, LsdWorkspace::Buffers& ws);
 
+/// The pseudo-ordering alone (§2.5), from ws.modgrad and ws.used: `defined` pixels are free
+/// (used 0), the largest of their norms is max_grad. Fills ws.order (and ws.bin_of).
+void order_by_gradient(std::int32_t w, std::int32_t h, double max_grad, std::size_t defined,
+                       int n_bins, LsdWorkspace::Buffers& ws);
+
+// --- lsd_color_gradient.cpp -----------------------------------------------------------------
+
+/// The scaled rows of the three colour channels of an RGB(A) image, each sub-sampled as the
+/// gray image would be (docs/lsd.md#colour-edges). Owns its channel copies and row caches.
+class ColorScaledRows {
+public:
+    Status init(const ImageView& image, const LsdOptions& o, std::int32_t out_w, std::int32_t out_h);
+    /// Row y of each channel into out[k][0 .. out_w); rows in increasing order.
+    void row(std::int32_t y, double* const out[3]);
+
+private:
+    Image channel_[3];
+    LsdWorkspace::Buffers buffers_[3];
+    ScaledRows rows_[3];
+};
+
+/// compute_gradient_and_order for colour: Di Zenzo's gradient of the three channels (largest
+/// eigenvalue of the colour structure tensor, its eigenvector oriented by the dominant channel),
+/// then the same threshold and pseudo-ordering.
+void compute_color_gradient_and_order(ColorScaledRows& rows, std::int32_t w, std::int32_t h,
+                                      double rho, int n_bins, LsdWorkspace::Buffers& ws);
+
 // --- lsd_region.cpp -------------------------------------------------------------------------
 
 /// Region growing from a seed (paper §3) with tolerance tol (cos_tol = cos(tol)): fills

@@ -168,6 +168,14 @@ Status voronoi_stage(const ImageView& gray_view, const PipelineOptions& options,
     return Status::success();
 }
 
+// ColorEdges::automatic: colour edges serve the error objective (faces where the error is, and
+// an isoluminant boundary is error the gray image cannot see); the faithful objective keeps the
+// paper's gray LSD and its outputs.
+bool use_color_edges(const PipelineOptions& options) {
+    if (options.color_edges == ColorEdges::automatic) return options.objective == MergeObjective::error;
+    return options.color_edges == ColorEdges::on;
+}
+
 }  // namespace
 
 bool validate_by_default() {
@@ -198,7 +206,9 @@ Status run_pipeline(const ImageView& image, const PipelineOptions& options, Pipe
     Clock::time_point t0 = Clock::now();
     LsdOptions lsd = options.lsd;
     lsd.limits = options.limits;
-    st = detect_segments(gray_view, lsd, result.segments);
+    lsd.color_gradient = image.channels >= 3 && use_color_edges(options);
+    result.color_edges = lsd.color_gradient;
+    st = detect_segments(lsd.color_gradient ? image : gray_view, lsd, result.segments);
     if (!st) return stage_error("lsd", st);
     result.time_ms.lsd = ms_since(t0);
 
