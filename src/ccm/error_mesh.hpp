@@ -18,6 +18,7 @@
 
 #include "ccm/core.hpp"
 #include "ccm/image.hpp"
+#include "ccm/lsd.hpp"
 #include "ccm/merge.hpp"
 #include "ccm/triangulation.hpp"
 
@@ -51,6 +52,10 @@ struct ErrorMeshOptions {
     double min_cell_px = 2.0;
     /// Added points keep this distance (pixels) from G, so the refinement does not crowd G.
     double graph_clearance_px = 1.5;
+    /// Segment selection (docs/error-mesh.md#segment-selection): a segment of LSD whose two sides
+    /// differ by less than this (gray levels, 0..255; segment_contrasts) is left out of G, so its
+    /// faces are free to go where the error is. 0 (default): every segment is kept.
+    double min_contrast = 0.0;
 };
 
 /// What the error merge did.
@@ -62,6 +67,16 @@ struct ErrorMergeReport {
     std::size_t refused_by_cost = 0;   ///< merges above max_merge_cost (threshold mode)
     bool stuck = false;                ///< a requested count could not be reached
 };
+
+/// The contrast of each segment (LSD's centre-origin frame, as detect_segments gives them): the
+/// difference between the image's means over two strips along it, one on each side, from 1 to
+/// 3 pixels off the segment (exact pixel areas, ccm/coverage.hpp), in gray levels on the 0..255
+/// scale (16-bit samples divided by 257); for RGB(A) the root mean square over the three
+/// channels' differences (alpha ignored). A strip with no pixel inside the image gives +inf
+/// (nothing to compare: the segment is kept). `contrast` gets one value per segment.
+/// Errors: invalid_argument for an invalid view or a non-finite segment (contrast left empty).
+Status segment_contrasts(const ImageView& image, const std::vector<Segment>& segments,
+                         std::vector<double>& contrast);
 
 /// Steiner points for the densification (step 1 above): at most `count` points, at quadtree leaf
 /// centres, each ≥ options.graph_clearance_px from every segment of `graph` and inside the

@@ -92,7 +92,12 @@ struct PipelineResult {
     std::int32_t width = 0;
     std::int32_t height = 0;
     std::int32_t channels = 0;        ///< of the input image
-    std::vector<Segment> segments;    ///< LSD output, in LSD's centre-origin frame
+    std::vector<Segment> segments;    ///< LSD output, in LSD's centre-origin frame: those G is
+                                      ///< built from (the kept ones, with error.min_contrast)
+    /// Error objective with error.min_contrast: the segments left out of G, and their indices in
+    /// LSD's output (detection order). G covers `segments` only; the validation checks that.
+    std::vector<Segment> dropped_segments;
+    std::vector<std::size_t> dropped_segment_indices;
     bool color_edges = false;         ///< LSD ran on the colour gradient (colour input only)
     Pslg graph;                       ///< G, pixel-corner frame, border included
     PslgReport pslg_report;

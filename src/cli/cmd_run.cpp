@@ -72,6 +72,8 @@ const char* const kHelpRun =
     "                       than C nRMS % over the merged face                       (8)\n"
     "  --triangles-per-face T  error objective: densify the triangulation to about T\n"
     "                       triangles per face of the largest count             (4.5)\n"
+    "  --min-contrast C     error objective: leave out of G the segments whose two sides\n"
+    "                       differ by less than C gray levels (listed in PREFIX.json)  (0)\n"
     "  --color-edges E      colour input: LSD on the colour gradient (Di Zenzo) to find\n"
     "                       edges between colours of equal luminance: on, off, or auto\n"
     "                       (on for --objective error, off for faithful)         (auto)\n"
@@ -228,6 +230,11 @@ std::string json_summary(const std::string& path, const PipelineResult& r, const
         j.key("star_splits").value(static_cast<std::int64_t>(e.star_splits));
         j.key("stuck").value(e.stuck);
         j.key("max_merge_cost").value(cfg.pipeline.error.max_merge_cost);
+        j.key("min_contrast").value(cfg.pipeline.error.min_contrast);
+        j.key("dropped_segments").value(static_cast<std::int64_t>(r.dropped_segments.size()));
+        j.key("dropped_segment_indices").begin_array();
+        for (std::size_t i : r.dropped_segment_indices) j.value(static_cast<std::int64_t>(i));
+        j.end_array();
         j.end_object();
     }
     if (!r.curve.empty()) {
@@ -654,6 +661,8 @@ int cmd_run(int argc, char** argv) {
             else if (e == "off") p.color_edges = ColorEdges::off;
             else if (e == "auto") p.color_edges = ColorEdges::automatic;
             else return usage_error(kName, "--color-edges needs on, off or auto, not '" + e + "'");
+        } else if (a == "--min-contrast") {
+            rc = need_double(p.error.min_contrast, 0.0, 255.0);
         } else if (a == "--max-merge-cost") {
             rc = need_double(p.error.max_merge_cost, 0.0, 100.0);
         } else if (a == "--triangles-per-face") {

@@ -9,6 +9,7 @@
 #include "ccm/pipeline.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <string>
 #include <utility>
@@ -168,6 +169,31 @@ Status voronoi_stage(const ImageView& gray_view, const PipelineOptions& options,
     return Status::success();
 }
 
+// Error objective, segment selection (docs/error-mesh.md#segment-selection): segments whose
+// two sides differ by less than error.min_contrast, measured on the image LSD saw, are left out
+// of G. `segments` keeps the others, so G, its coverage guarantee and the validation are about
+// exactly the kept set.
+Status select_segments(const ImageView& lsd_image, const PipelineOptions& options, PipelineResult& result) {
+    const double threshold = options.error.min_contrast;
+    if (!(threshold >= 0.0) || !std::isfinite(threshold))
+        return Status::error(StatusCode::invalid_argument, "segments: error.min_contrast must be finite and >= 0");
+    if (options.objective != MergeObjective::error || threshold == 0.0) return Status::success();
+    std::vector<double> contrast;
+    Status st = segment_contrasts(lsd_image, result.segments, contrast);
+    if (!st) return stage_error("segments", st);
+    std::vector<Segment> kept;
+    for (std::size_t i = 0; i < result.segments.size(); ++i) {
+        if (contrast[i] >= threshold) {
+            kept.push_back(result.segments[i]);
+        } else {
+            result.dropped_segments.push_back(result.segments[i]);
+            result.dropped_segment_indices.push_back(i);
+        }
+    }
+    result.segments.swap(kept);
+    return Status::success();
+}
+
 // ColorEdges::automatic: colour edges serve the error objective (faces where the error is, and
 // an isoluminant boundary is error the gray image cannot see); the faithful objective keeps the
 // paper's gray LSD and its outputs.
@@ -210,6 +236,10 @@ Status run_pipeline(const ImageView& image, const PipelineOptions& options, Pipe
     result.color_edges = lsd.color_gradient;
     st = detect_segments(lsd.color_gradient ? image : gray_view, lsd, result.segments);
     if (!st) return stage_error("lsd", st);
+    if (options.method == Method::ccm) {
+        st = select_segments(lsd.color_gradient ? image : gray_view, options, result);
+        if (!st) return st;
+    }
     result.time_ms.lsd = ms_since(t0);
 
     if (options.method == Method::voronoi) {
