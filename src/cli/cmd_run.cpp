@@ -94,6 +94,9 @@ const char* const kHelpRun =
     "  --csv FILE           append one row per image to FILE (header if it is new)\n"
     "  --gt LABELS          ground truth: add the benchmark metrics (ccm help eval) to\n"
     "                       PREFIX.json; for DIR input a directory of NAME.seg/.png/.pgm\n"
+    "  --peers CSV          with several --faces: add other methods' points to\n"
+    "                       PREFIX-curve.svg, the rows of CSV (columns image, method,\n"
+    "                       count, nrms_gray) whose image is IMAGE's name without extension\n"
     "  --html FILE          also write the stage explorer: one self-contained HTML page with\n"
     "                       every stage as a layer over the photo (single IMAGE only)\n"
     "  -j, --jobs N         DIR: process N images at once; output and CSV rows stay in\n"
@@ -125,6 +128,7 @@ struct RunConfig {
     std::string gt_path;  ///< ground truth file, or directory of them for DIR input
     bool gt_is_dir = false;
     std::string html_path;  ///< stage explorer page (single image)
+    std::string peers_path;  ///< --peers: other methods' points for PREFIX-curve.svg
     bool both_objectives = false;  ///< --objective both: the curve of each (error mode's mesh written)
 };
 
@@ -470,9 +474,18 @@ Status write_curve_outputs(const std::string& prefix, const std::string& path, c
         Status st = write_outputs(prefix + "-" + std::to_string(c.target), path, img, one, cfg, nullptr);
         if (!st) return st;
     }
+    std::vector<PeerSeries> peers;
+    if (!cfg.peers_path.empty()) {
+        std::vector<std::uint8_t> bytes;
+        Status st = read_file(cfg.peers_path, bytes);
+        if (!st) return st;
+        if (!parse_peer_points(std::string(bytes.begin(), bytes.end()), stem_of(path), peers))
+            return Status::error(StatusCode::invalid_argument,
+                                 cfg.peers_path + ": needs the columns image,method,count,nrms_gray");
+    }
     Status st = write_file(prefix + "-curve.csv", curve_csv(series));
     if (!st) return st;
-    return write_file(prefix + "-curve.svg", curve_svg(series, stem_of(path)));
+    return write_file(prefix + "-curve.svg", curve_svg(series, stem_of(path), peers));
 }
 
 // What one image produced, printed and appended in the listing's order (also with --jobs).
@@ -718,6 +731,9 @@ int cmd_run(int argc, char** argv) {
         } else if (a == "--html") {
             if (!value(v)) return usage_error(kName, "--html needs a file name");
             cfg.html_path = v;
+        } else if (a == "--peers") {
+            if (!value(v)) return usage_error(kName, "--peers needs a file name");
+            cfg.peers_path = v;
         } else if (a == "-Q") {
             cfg.quiet = true;
         } else if (a == "-V") {

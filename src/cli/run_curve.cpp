@@ -4,6 +4,8 @@
 
 #include "cli/run_curve.hpp"
 
+#include "cli/cli.hpp"
+
 #include "ccm/io.hpp"
 
 #include <algorithm>
@@ -45,18 +47,59 @@ std::vector<double> ticks_125(double lo, double hi) {
 
 }  // namespace
 
-std::string curve_svg(const std::vector<CurveSeries>& series, const std::string& title) {
+bool parse_peer_points(const std::string& csv_text, const std::string& image, std::vector<PeerSeries>& out) {
+    out.clear();
+    std::vector<std::vector<std::string>> rows;
+    std::size_t at = 0;
+    while (at < csv_text.size()) {
+        std::size_t end = csv_text.find('\n', at);
+        if (end == std::string::npos) end = csv_text.size();
+        std::string line = csv_text.substr(at, end - at);
+        at = end + 1;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.empty()) continue;
+        rows.emplace_back();
+        std::size_t from = 0;
+        for (std::size_t comma; (comma = line.find(',', from)) != std::string::npos; from = comma + 1)
+            rows.back().push_back(line.substr(from, comma - from));
+        rows.back().push_back(line.substr(from));
+    }
+    if (rows.empty()) return false;
+    const auto column = [&](const char* name) {
+        const auto it = std::find(rows[0].begin(), rows[0].end(), name);
+        return it == rows[0].end() ? rows[0].size() : static_cast<std::size_t>(it - rows[0].begin());
+    };
+    const std::size_t ci = column("image"), cm = column("method"), cc = column("count"), ce = column("nrms_gray");
+    const std::size_t n = rows[0].size();
+    if (ci == n || cm == n || cc == n || ce == n) return false;
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        const std::vector<std::string>& row = rows[r];
+        if (row.size() != n) return false;
+        if (row[ci] != image) continue;
+        double faces = 0, nrms = 0;
+        if (!parse_double(row[cc].c_str(), faces) || !parse_double(row[ce].c_str(), nrms)) return false;
+        auto it = std::find_if(out.begin(), out.end(), [&](const PeerSeries& s) { return s.label == row[cm]; });
+        if (it == out.end()) it = out.insert(out.end(), PeerSeries{row[cm], {}});
+        it->points.push_back({faces, nrms});
+    }
+    return true;
+}
+
+std::string curve_svg(const std::vector<CurveSeries>& series, const std::string& title,
+                      const std::vector<PeerSeries>& peers) {
     const double W = 640, H = 420, L = 70, R = 20, T = 40, B = 60;
     double fmin = 1e300, fmax = 0, emin = 1e300, emax = 0;
-    for (const CurveSeries& s : series) {
-        for (const CurvePoint& p : s.points) {
-            const double f = static_cast<double>(std::max<std::size_t>(1, p.polygons.faces.size()));
-            fmin = std::min(fmin, f);
-            fmax = std::max(fmax, f);
-            emin = std::min(emin, p.nrms);
-            emax = std::max(emax, p.nrms);
-        }
-    }
+    const auto extend = [&](double f, double e) {
+        fmin = std::min(fmin, f);
+        fmax = std::max(fmax, f);
+        emin = std::min(emin, e);
+        emax = std::max(emax, e);
+    };
+    for (const CurveSeries& s : series)
+        for (const CurvePoint& p : s.points)
+            extend(static_cast<double>(std::max<std::size_t>(1, p.polygons.faces.size())), p.nrms);
+    for (const PeerSeries& s : peers)
+        for (const auto& p : s.points) extend(std::max(1.0, p.first), p.second);
     if (fmax == 0) fmin = 1, fmax = 10, emin = 0, emax = 1;
     // Pad the ranges so single points and flat curves still get an axis.
     double lx0 = std::log10(fmin) - 0.1, lx1 = std::log10(fmax) + 0.1;
@@ -115,6 +158,26 @@ std::string curve_svg(const std::vector<CurveSeries>& series, const std::string&
         o += "<line x1=\"" + num(W - R - 130) + "\" y1=\"" + num(ly - 4) + "\" x2=\"" + num(W - R - 105) +
              "\" y2=\"" + num(ly - 4) + "\" stroke=\"" + c + "\" stroke-width=\"2\"/>\n";
         o += "<text x=\"" + num(W - R - 98) + "\" y=\"" + num(ly) + "\">" + series[k].label + "</text>\n";
+    }
+    // The peers: hollow markers and a thin dashed line each, listed below the series.
+    const char* peer_colours[] = {"#7f7f7f", "#bcbd22", "#17becf", "#8c564b", "#e377c2"};
+    for (std::size_t k = 0; k < peers.size(); ++k) {
+        const std::string c = peer_colours[k % 5];
+        std::vector<std::pair<double, double>> pts = peers[k].points;
+        std::sort(pts.begin(), pts.end());
+        std::string path;
+        for (const auto& p : pts) {
+            const double f = std::max(1.0, p.first);
+            path += (path.empty() ? "M" : " L") + num(X(f)) + " " + num(Y(p.second));
+            o += "<rect x=\"" + num(X(f) - 3) + "\" y=\"" + num(Y(p.second) - 3) +
+                 "\" width=\"6\" height=\"6\" fill=\"white\" stroke=\"" + c + "\" stroke-width=\"1.5\"/>\n";
+        }
+        o += "<path d=\"" + path + "\" fill=\"none\" stroke=\"" + c +
+             "\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n";
+        const double ly = T + 18 + 18 * static_cast<double>(series.size() + k);
+        o += "<rect x=\"" + num(W - R - 120) + "\" y=\"" + num(ly - 7) +
+             "\" width=\"6\" height=\"6\" fill=\"white\" stroke=\"" + c + "\" stroke-width=\"1.5\"/>\n";
+        o += "<text x=\"" + num(W - R - 98) + "\" y=\"" + num(ly) + "\">" + peers[k].label + "</text>\n";
     }
     o += "</svg>\n";
     return o;
