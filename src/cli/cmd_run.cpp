@@ -72,6 +72,11 @@ const char* const kHelpRun =
     "                       than C nRMS % over the merged face                       (8)\n"
     "  --triangles-per-face T  error objective: densify the triangulation to about T\n"
     "                       triangles per face of the largest count             (4.5)\n"
+    "  --min-contrast C     error objective: leave out of G the segments whose two sides\n"
+    "                       differ by less than C gray levels (listed in PREFIX.json)  (0)\n"
+    "  --color-edges E      colour input: LSD on the colour gradient (Di Zenzo) to find\n"
+    "                       edges between colours of equal luminance: on, off, or auto\n"
+    "                       (on for --objective error, off for faithful)         (auto)\n"
     "  --no-perturb         no perturbation pass in the merge\n"
     "  --max-steiner N      Steiner-point budget of the refinement (0: automatic)  (0)\n"
     "  --lsd-scale S        LSD: image scale before detection                     (0.8)\n"
@@ -89,6 +94,9 @@ const char* const kHelpRun =
     "  --csv FILE           append one row per image to FILE (header if it is new)\n"
     "  --gt LABELS          ground truth: add the benchmark metrics (ccm help eval) to\n"
     "                       PREFIX.json; for DIR input a directory of NAME.seg/.png/.pgm\n"
+    "  --peers CSV          with several --faces: add other methods' points to\n"
+    "                       PREFIX-curve.svg, the rows of CSV (columns image, method,\n"
+    "                       count, nrms_gray) whose image is IMAGE's name without extension\n"
     "  --html FILE          also write the stage explorer: one self-contained HTML page with\n"
     "                       every stage as a layer over the photo (single IMAGE only)\n"
     "  -j, --jobs N         DIR: process N images at once; output and CSV rows stay in\n"
@@ -120,6 +128,7 @@ struct RunConfig {
     std::string gt_path;  ///< ground truth file, or directory of them for DIR input
     bool gt_is_dir = false;
     std::string html_path;  ///< stage explorer page (single image)
+    std::string peers_path;  ///< --peers: other methods' points for PREFIX-curve.svg
     bool both_objectives = false;  ///< --objective both: the curve of each (error mode's mesh written)
 };
 
@@ -167,6 +176,7 @@ std::string json_summary(const std::string& path, const PipelineResult& r, const
     j.key("channels").value(r.channels);
     j.key("method").value(cfg.pipeline.method == Method::voronoi ? "voronoi" : "ccm");
     j.key("segments").value(static_cast<std::int64_t>(r.segments.size()));
+    j.key("color_edges").value(r.color_edges);
     j.key("graph_vertices").value(static_cast<std::int64_t>(r.graph.vertices.size()));
     j.key("graph_edges").value(static_cast<std::int64_t>(r.graph.segments.size()));
     j.key("triangles").value(static_cast<std::int64_t>(r.triangles.triangles.size()));
@@ -224,6 +234,11 @@ std::string json_summary(const std::string& path, const PipelineResult& r, const
         j.key("star_splits").value(static_cast<std::int64_t>(e.star_splits));
         j.key("stuck").value(e.stuck);
         j.key("max_merge_cost").value(cfg.pipeline.error.max_merge_cost);
+        j.key("min_contrast").value(cfg.pipeline.error.min_contrast);
+        j.key("dropped_segments").value(static_cast<std::int64_t>(r.dropped_segments.size()));
+        j.key("dropped_segment_indices").begin_array();
+        for (std::size_t i : r.dropped_segment_indices) j.value(static_cast<std::int64_t>(i));
+        j.end_array();
         j.end_object();
     }
     if (!r.curve.empty()) {
@@ -459,9 +474,18 @@ Status write_curve_outputs(const std::string& prefix, const std::string& path, c
         Status st = write_outputs(prefix + "-" + std::to_string(c.target), path, img, one, cfg, nullptr);
         if (!st) return st;
     }
+    std::vector<PeerSeries> peers;
+    if (!cfg.peers_path.empty()) {
+        std::vector<std::uint8_t> bytes;
+        Status st = read_file(cfg.peers_path, bytes);
+        if (!st) return st;
+        if (!parse_peer_points(std::string(bytes.begin(), bytes.end()), stem_of(path), peers))
+            return Status::error(StatusCode::invalid_argument,
+                                 cfg.peers_path + ": needs the columns image,method,count,nrms_gray");
+    }
     Status st = write_file(prefix + "-curve.csv", curve_csv(series));
     if (!st) return st;
-    return write_file(prefix + "-curve.svg", curve_svg(series, stem_of(path)));
+    return write_file(prefix + "-curve.svg", curve_svg(series, stem_of(path), peers));
 }
 
 // What one image produced, printed and appended in the listing's order (also with --jobs).
@@ -643,6 +667,15 @@ int cmd_run(int argc, char** argv) {
             else if (o == "error") p.objective = MergeObjective::error;
             else if (o == "both") cfg.both_objectives = true, p.objective = MergeObjective::error;
             else return usage_error(kName, "--objective needs faithful, error or both, not '" + o + "'");
+        } else if (a == "--color-edges") {
+            if (!value(v)) return usage_error(kName, "--color-edges needs on, off or auto");
+            const std::string e = v;
+            if (e == "on") p.color_edges = ColorEdges::on;
+            else if (e == "off") p.color_edges = ColorEdges::off;
+            else if (e == "auto") p.color_edges = ColorEdges::automatic;
+            else return usage_error(kName, "--color-edges needs on, off or auto, not '" + e + "'");
+        } else if (a == "--min-contrast") {
+            rc = need_double(p.error.min_contrast, 0.0, 255.0);
         } else if (a == "--max-merge-cost") {
             rc = need_double(p.error.max_merge_cost, 0.0, 100.0);
         } else if (a == "--triangles-per-face") {
@@ -698,6 +731,9 @@ int cmd_run(int argc, char** argv) {
         } else if (a == "--html") {
             if (!value(v)) return usage_error(kName, "--html needs a file name");
             cfg.html_path = v;
+        } else if (a == "--peers") {
+            if (!value(v)) return usage_error(kName, "--peers needs a file name");
+            cfg.peers_path = v;
         } else if (a == "-Q") {
             cfg.quiet = true;
         } else if (a == "-V") {
