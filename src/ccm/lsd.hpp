@@ -47,9 +47,15 @@ struct LsdRegionImage {
     std::vector<std::int32_t> labels;
 };
 
+namespace lsd {
+struct Buffers;          ///< implementation detail: the scratch buffers (src/lsd/)
+struct WorkspaceAccess;  ///< implementation detail: how src/lsd/ reaches them
+}  // namespace lsd
+
 /// Scratch memory of the detector, kept between calls so that detecting segments in many images
-/// (or video frames) allocates only when an image is larger than any before. Not thread-safe:
-/// use one workspace per thread. Movable, not copyable.
+/// (or video frames) allocates only when an image is larger than any before. Opaque: its buffers
+/// are an implementation detail. Not thread-safe: use one workspace per thread. Movable, not
+/// copyable.
 class LsdWorkspace {
 public:
     LsdWorkspace();
@@ -65,11 +71,9 @@ public:
     /// Releases all scratch memory.
     void clear();
 
-    struct Buffers;  ///< implementation detail (src/lsd/lsd_internal.hpp)
-    Buffers& buffers() { return *buffers_; }
-
 private:
-    std::unique_ptr<Buffers> buffers_;
+    friend struct lsd::WorkspaceAccess;
+    std::unique_ptr<lsd::Buffers> buffers_;
 };
 
 /// Detects line segments in `image` with LSD 1.6's algorithm and parameters, replacing the
@@ -94,7 +98,8 @@ Status detect_segments(const ImageView& image, const LsdOptions& options,
                        std::vector<Segment>& segments);
 
 /// The same, with reusable scratch memory and, when `region` is not null, the region image
-/// (resized to the scaled image; all zeros on error).
+/// (the scaled image's size; empty on error, except budget_exhausted, where it labels the
+/// segments kept).
 Status detect_segments(const ImageView& image, const LsdOptions& options,
                        std::vector<Segment>& segments, LsdWorkspace& workspace,
                        LsdRegionImage* region = nullptr);

@@ -113,14 +113,9 @@ Status check_face(const PolygonMesh& mesh, std::size_t j, std::int32_t width, st
     return Status::success();
 }
 
-}  // namespace
-
-Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
-                        const CoverageOptions& options, Coverage& out) {
-    // Keep out's buffers: a caller that reuses its Coverage (video, benchmarks, renders at
-    // several scales) then pays no allocation and no page faults for the per-pixel array.
-    std::vector<std::uint32_t> owner = std::move(out.pixel_face);
-    out = Coverage{};
+// The request itself: a non-empty image within the limits, faces to cover, sane tolerances.
+Status check_coverage_request(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
+                     const CoverageOptions& options) {
     if (width <= 0 || height <= 0)
         return bad("coverage: image size " + std::to_string(width) + "x" + std::to_string(height) +
                    " is empty");
@@ -136,12 +131,12 @@ Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_
         return bad("coverage: tiling_tolerance_px2 must be finite and >= 0");
     if (!(options.outside_tolerance_px >= 0) || !(options.outside_tolerance_px <= 1))
         return bad("coverage: outside_tolerance_px must be in [0, 1]");
+    return Status::success();
+}
 
-    const std::size_t npix = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    const double tol = options.tiling_tolerance_px2;
-    owner.assign(npix, Coverage::kUncovered);
-    // Boundary cells of a face number about 2 (bbox width + height): reserving that once avoids
-    // the repeated copying of a growing vector (the sum is only an estimate; growth still works).
+// Boundary cells of a face number about 2 (bbox width + height): reserving their sum once avoids
+// the repeated copying of a growing vector (only an estimate; growth still works).
+std::size_t boundary_estimate(const PolygonMesh& mesh) {
     std::size_t estimate = 0;
     for (const auto& f : mesh.faces) {
         double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
@@ -155,13 +150,55 @@ Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_
         }
         estimate += 2 * static_cast<std::size_t>(std::min(x1 - x0 + y1 - y0, 1e6)) + 4;
     }
-    std::vector<Partial> partial;
-    partial.reserve(std::min(estimate, npix * 4));
+    return estimate;
+}
+
+// Face j's whole pixels into `owner`: each run must have winding 1 and meet no other face.
+Status paint_runs(const std::vector<raster::Run>& runs, std::uint32_t j, std::int32_t width,
+                  std::int32_t height, std::vector<std::uint32_t>& owner) {
+    for (const raster::Run& r : runs) {
+        if (r.winding != 1)
+            return bad("face " + std::to_string(j) + " covers pixel " +
+                       pixel_name(static_cast<std::size_t>(r.y) * width + r.x0, width) + " " +
+                       std::to_string(r.winding) + " times: it is not a simple polygon");
+        if (r.y < 0 || r.y >= height || r.x0 < 0 || r.x1 > width)
+            return Status::error(StatusCode::internal_error, "coverage: run outside the image");
+        std::uint32_t* row = owner.data() + static_cast<std::size_t>(r.y) * width;
+        for (std::int32_t x = r.x0; x < r.x1; ++x) {
+            if (row[x] != Coverage::kUncovered)
+                return bad("faces do not tile the image: faces " + std::to_string(row[x]) + " and " +
+                           std::to_string(j) + " overlap at pixel (" + std::to_string(x) + ", " +
+                           std::to_string(r.y) + ")");
+            row[x] = j;
+        }
+    }
+    return Status::success();
+}
+
+// Face j's boundary cells, each an area in [0, 1] up to the tolerance, into `partial`.
+Status collect_cells(const std::vector<raster::Cell>& cells, std::uint32_t j, std::int32_t width,
+                     std::int32_t height, double tol, std::vector<Partial>& partial) {
+    for (const raster::Cell& c : cells) {
+        if (c.y < 0 || c.y >= height || c.x < 0 || c.x >= width)
+            return Status::error(StatusCode::internal_error, "coverage: cell outside the image");
+        const std::size_t p = static_cast<std::size_t>(c.y) * width + c.x;
+        if (c.area < -tol || c.area > 1.0 + tol)
+            return bad("face " + std::to_string(j) + " has area " + num(c.area) + " in pixel " +
+                       pixel_name(p, width) + ": it is not a simple polygon");
+        if (c.area > 0) partial.push_back({static_cast<std::uint32_t>(p), j, c.area});
+    }
+    return Status::success();
+}
+
+// Every face checked and rasterised exactly (rasterize.cpp), in face order: whole pixels into
+// `owner`, boundary cells into `partial`.
+Status rasterize_faces(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
+                       const CoverageOptions& options, std::vector<std::uint32_t>& owner,
+                       std::vector<Partial>& partial) {
     raster::Scratch scratch;
     std::vector<raster::Cell> cells;
     std::vector<raster::Run> runs;
     std::vector<Vec2> pts;
-
     for (std::size_t j = 0; j < mesh.faces.size(); ++j) {
         Status st = check_face(mesh, j, width, height, options, pts);
         if (!st) return st;
@@ -169,38 +206,20 @@ Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_
         runs.clear();
         raster::rasterize_polygon(pts.data(), pts.size(), scratch, cells, runs);
         const std::uint32_t fj = static_cast<std::uint32_t>(j);
-        for (const raster::Run& r : runs) {
-            if (r.winding != 1)
-                return bad("face " + std::to_string(j) + " covers pixel " +
-                           pixel_name(static_cast<std::size_t>(r.y) * width + r.x0, width) + " " +
-                           std::to_string(r.winding) + " times: it is not a simple polygon");
-            if (r.y < 0 || r.y >= height || r.x0 < 0 || r.x1 > width)
-                return Status::error(StatusCode::internal_error, "coverage: run outside the image");
-            std::uint32_t* row = owner.data() + static_cast<std::size_t>(r.y) * width;
-            for (std::int32_t x = r.x0; x < r.x1; ++x) {
-                if (row[x] != Coverage::kUncovered)
-                    return bad("faces do not tile the image: faces " + std::to_string(row[x]) + " and " +
-                               std::to_string(j) + " overlap at pixel (" + std::to_string(x) + ", " +
-                               std::to_string(r.y) + ")");
-                row[x] = fj;
-            }
-        }
-        for (const raster::Cell& c : cells) {
-            if (c.y < 0 || c.y >= height || c.x < 0 || c.x >= width)
-                return Status::error(StatusCode::internal_error, "coverage: cell outside the image");
-            const std::size_t p = static_cast<std::size_t>(c.y) * width + c.x;
-            if (c.area < -tol || c.area > 1.0 + tol)
-                return bad("face " + std::to_string(j) + " has area " + num(c.area) + " in pixel " +
-                           pixel_name(p, width) + ": it is not a simple polygon");
-            if (c.area > 0) partial.push_back({static_cast<std::uint32_t>(p), fj, c.area});
-        }
+        st = paint_runs(runs, fj, width, height, owner);
+        if (st) st = collect_cells(cells, fj, width, height, options.tiling_tolerance_px2, partial);
+        if (!st) return st;
     }
+    return Status::success();
+}
 
-    // Group the boundary entries by pixel, faces ascending inside a pixel: two stable counting
-    // sorts, by column then by row. That is the (pixel, face) order without a comparison sort:
-    // entries arrive face by face in increasing face order, and a face has at most one entry
-    // per pixel (the rasteriser merges the pieces of a cell), so stability alone keeps the faces
-    // of a pixel ascending.
+// The boundary entries grouped by pixel, faces ascending inside a pixel: two stable counting
+// sorts, by column then by row. That is the (pixel, face) order without a comparison sort:
+// entries arrive face by face in increasing face order, and a face has at most one entry per
+// pixel (the rasteriser merges the pieces of a cell), so stability alone keeps the faces of a
+// pixel ascending. `partial` is released.
+std::vector<Partial> sort_by_pixel(std::vector<Partial>& partial, std::int32_t width,
+                                   std::int32_t height) {
     std::vector<Partial> by_column(partial.size());
     {
         std::vector<std::size_t> start(static_cast<std::size_t>(width) + 1, 0);
@@ -208,77 +227,112 @@ Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_
         for (std::int32_t x = 0; x < width; ++x) start[x + 1] += start[x];
         for (const Partial& e : partial) by_column[start[e.pixel % width]++] = e;
     }
-    partial.clear();
-    partial.shrink_to_fit();
+    partial = std::vector<Partial>{};
     std::vector<Partial> sorted(by_column.size());
-    {
-        std::vector<std::size_t> start(static_cast<std::size_t>(height) + 1, 0);
-        for (const Partial& e : by_column) ++start[e.pixel / width + 1];
-        for (std::int32_t y = 0; y < height; ++y) start[y + 1] += start[y];
-        for (const Partial& e : by_column) sorted[start[e.pixel / width]++] = e;
-    }
-    by_column.clear();
-    by_column.shrink_to_fit();
+    std::vector<std::size_t> start(static_cast<std::size_t>(height) + 1, 0);
+    for (const Partial& e : by_column) ++start[e.pixel / width + 1];
+    for (std::int32_t y = 0; y < height; ++y) start[y + 1] += start[y];
+    for (const Partial& e : by_column) sorted[start[e.pixel / width]++] = e;
+    return sorted;
+}
 
-    out.width = width;
-    out.height = height;
-    out.face_count = static_cast<std::uint32_t>(mesh.faces.size());
-    out.mixed_offsets.push_back(0);
-    out.mixed_faces.reserve(sorted.size() + sorted.size() / 8);
-    out.mixed_areas.reserve(sorted.size() + sorted.size() / 8);
+// Appends the entries of one mixed pixel p (sorted[i ..], same pixel) to `cov`, the whole-pixel
+// face `whole` (if any) merged in face order; returns their area sum and advances i.
+Status append_mixed_pixel(const std::vector<Partial>& sorted, std::size_t& i, std::uint32_t whole,
+                          std::int32_t width, Coverage& cov, double& sum) {
+    const std::uint32_t p = sorted[i].pixel;
+    sum = 0;
+    bool whole_done = whole == Coverage::kUncovered;
+    for (; i < sorted.size() && sorted[i].pixel == p; ++i) {
+        if (!whole_done && whole < sorted[i].face) {
+            cov.mixed_faces.push_back(whole);
+            cov.mixed_areas.push_back(1.0);
+            sum += 1.0;
+            whole_done = true;
+        }
+        if (sorted[i].face == whole)
+            return bad("face " + std::to_string(whole) + " covers pixel " + pixel_name(p, width) +
+                       " more than once: it is not a simple polygon");
+        cov.mixed_faces.push_back(sorted[i].face);
+        cov.mixed_areas.push_back(sorted[i].area);
+        sum += sorted[i].area;
+    }
+    if (!whole_done) {
+        cov.mixed_faces.push_back(whole);
+        cov.mixed_areas.push_back(1.0);
+        sum += 1.0;
+    }
+    return Status::success();
+}
+
+// The CSR table of the mixed pixels, each one's areas summing to 1 (check_tiling), and their
+// entries in `owner` turned into kMixed | m.
+Status assemble_mixed(const std::vector<Partial>& sorted, std::int32_t width,
+                      const CoverageOptions& options, std::vector<std::uint32_t>& owner,
+                      Coverage& cov) {
+    cov.mixed_offsets.push_back(0);
+    cov.mixed_faces.reserve(sorted.size() + sorted.size() / 8);
+    cov.mixed_areas.reserve(sorted.size() + sorted.size() / 8);
     for (std::size_t i = 0; i < sorted.size();) {
         const std::uint32_t p = sorted[i].pixel;
-        const std::uint32_t whole = owner[p];
         double sum = 0;
-        bool whole_done = whole == Coverage::kUncovered;
-        for (; i < sorted.size() && sorted[i].pixel == p; ++i) {
-            if (!whole_done && whole < sorted[i].face) {
-                out.mixed_faces.push_back(whole);
-                out.mixed_areas.push_back(1.0);
-                sum += 1.0;
-                whole_done = true;
-            }
-            if (sorted[i].face == whole) {
-                out = Coverage{};
-                return bad("face " + std::to_string(whole) + " covers pixel " + pixel_name(p, width) +
-                           " more than once: it is not a simple polygon");
-            }
-            out.mixed_faces.push_back(sorted[i].face);
-            out.mixed_areas.push_back(sorted[i].area);
-            sum += sorted[i].area;
-        }
-        if (!whole_done) {
-            out.mixed_faces.push_back(whole);
-            out.mixed_areas.push_back(1.0);
-            sum += 1.0;
-        }
-        if (options.check_tiling && std::fabs(sum - 1.0) > tol) {
-            const std::uint32_t b = out.mixed_offsets.back();
+        Status st = append_mixed_pixel(sorted, i, owner[p], width, cov, sum);
+        if (!st) return st;
+        if (options.check_tiling && std::fabs(sum - 1.0) > options.tiling_tolerance_px2) {
+            const std::uint32_t b = cov.mixed_offsets.back();
             std::string faces;
-            for (std::size_t k = b; k < out.mixed_faces.size() && k < b + 6; ++k)
-                faces += (k == b ? "" : ", ") + std::to_string(out.mixed_faces[k]);
-            out = Coverage{};
+            for (std::size_t k = b; k < cov.mixed_faces.size() && k < b + 6; ++k)
+                faces += (k == b ? "" : ", ") + std::to_string(cov.mixed_faces[k]);
             return bad(std::string("faces do not tile the image: ") + (sum < 1 ? "gap" : "overlap") +
                        " at pixel " + pixel_name(p, width) + ", covered area " + num(sum) +
                        " (faces " + faces + ")");
         }
-        owner[p] = Coverage::kMixed | static_cast<std::uint32_t>(out.mixed_offsets.size() - 1);
-        out.mixed_offsets.push_back(static_cast<std::uint32_t>(out.mixed_faces.size()));
+        owner[p] = Coverage::kMixed | static_cast<std::uint32_t>(cov.mixed_offsets.size() - 1);
+        cov.mixed_offsets.push_back(static_cast<std::uint32_t>(cov.mixed_faces.size()));
     }
-    if (out.mixed_faces.size() >= Coverage::kMixed) {
-        out = Coverage{};
+    if (cov.mixed_faces.size() >= Coverage::kMixed)
         return Status::error(StatusCode::limit_exceeded, "coverage: too many boundary entries");
-    }
-    if (options.check_tiling) {
-        for (std::size_t p = 0; p < npix; ++p) {
-            if (owner[p] == Coverage::kUncovered) {
-                out = Coverage{};
-                return bad("faces do not tile the image: gap at pixel " + pixel_name(p, width) +
-                           ", no face covers it");
-            }
-        }
-    }
-    out.pixel_face = std::move(owner);
+    return Status::success();
+}
+
+// With check_tiling: no pixel is left without a face.
+Status check_no_gap(const std::vector<std::uint32_t>& owner, std::int32_t width) {
+    for (std::size_t p = 0; p < owner.size(); ++p)
+        if (owner[p] == Coverage::kUncovered)
+            return bad("faces do not tile the image: gap at pixel " + pixel_name(p, width) +
+                       ", no face covers it");
+    return Status::success();
+}
+
+}  // namespace
+
+// The steps of coverage.hpp: check the request, rasterise every face (whole pixels and boundary
+// cells), group the boundary cells by pixel, assemble the mixed pixels with the tiling test,
+// check for gaps. Built in a local Coverage, moved into `out` only on success.
+Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
+                        const CoverageOptions& options, Coverage& out) {
+    // Keep out's buffers: a caller that reuses its Coverage (video, benchmarks, renders at
+    // several scales) then pays no allocation and no page faults for the per-pixel array.
+    std::vector<std::uint32_t> owner = std::move(out.pixel_face);
+    out = Coverage{};
+    Status st = check_coverage_request(mesh, width, height, options);
+    if (!st) return st;
+    owner.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
+                 Coverage::kUncovered);
+    std::vector<Partial> partial;
+    partial.reserve(std::min(boundary_estimate(mesh), owner.size() * 4));
+    st = rasterize_faces(mesh, width, height, options, owner, partial);
+    if (!st) return st;
+    const std::vector<Partial> sorted = sort_by_pixel(partial, width, height);
+    Coverage cov;
+    cov.width = width;
+    cov.height = height;
+    cov.face_count = static_cast<std::uint32_t>(mesh.faces.size());
+    st = assemble_mixed(sorted, width, options, owner, cov);
+    if (st && options.check_tiling) st = check_no_gap(owner, width);
+    if (!st) return st;
+    cov.pixel_face = std::move(owner);
+    out = std::move(cov);
     return Status::success();
 }
 

@@ -19,7 +19,7 @@ namespace ccm {
 // Workspace
 // ---------------------------------------------------------------------------------------------
 
-LsdWorkspace::LsdWorkspace() : buffers_(new Buffers) {}
+LsdWorkspace::LsdWorkspace() : buffers_(new lsd::Buffers) {}
 LsdWorkspace::~LsdWorkspace() = default;
 LsdWorkspace::LsdWorkspace(LsdWorkspace&&) noexcept = default;
 LsdWorkspace& LsdWorkspace::operator=(LsdWorkspace&&) noexcept = default;
@@ -29,7 +29,7 @@ std::size_t LsdWorkspace::reserved_bytes() const {
 }
 
 void LsdWorkspace::clear() {
-    if (buffers_) *buffers_ = Buffers{};
+    if (buffers_) *buffers_ = lsd::Buffers{};
 }
 
 namespace {
@@ -39,7 +39,7 @@ std::size_t bytes_of(const std::vector<T, A>& v) {
 }
 }  // namespace
 
-std::size_t LsdWorkspace::Buffers::reserved_bytes() const {
+std::size_t lsd::Buffers::reserved_bytes() const {
     std::size_t total = bytes_of(src_row) + bytes_of(row_cache) + bytes_of(cache_tag) +
                         bytes_of(rows) + bytes_of(plan_x.index) + bytes_of(plan_x.weight) +
                         bytes_of(plan_x.first) + bytes_of(plan_y.index) + bytes_of(plan_y.weight) +
@@ -78,28 +78,9 @@ Status check_options(const LsdOptions& o) {
     return Status::success();
 }
 
-}  // namespace
-
-Status detect_segments(const ImageView& image, const LsdOptions& options,
-                       std::vector<Segment>& segments) {
-    LsdWorkspace workspace;
-    return detect_segments(image, options, segments, workspace, nullptr);
-}
-
-Status detect_segments(const ImageView& image, const LsdOptions& o, std::vector<Segment>& segments,
-                       LsdWorkspace& workspace, LsdRegionImage* region) {
-    using namespace lsd;
-    segments.clear();
-    if (region) {
-        region->width = region->height = 0;
-        region->labels.clear();
-    }
-    Status st = check_view(image, o.limits, "image");
-    if (!st.ok()) return st;
-    st = check_options(o);
-    if (!st.ok()) return st;
-
-    // Size of the image LSD works on, checked before anything is allocated.
+// The size of the image LSD works on (ceil(size * scale) when resampling), checked against the
+// limits before anything is allocated, with the Gaussian kernel the sub-sampling would need.
+Status check_scaled_size(const ImageView& image, const LsdOptions& o, std::int32_t& w, std::int32_t& h) {
     const bool resample = o.scale != 1.0;
     const double dw = resample ? std::ceil(image.width * o.scale) : image.width;
     const double dh = resample ? std::ceil(image.height * o.scale) : image.height;
@@ -111,8 +92,6 @@ Status detect_segments(const ImageView& image, const LsdOptions& o, std::vector<
                              "lsd: the scaled image would be " + format_double(dw) + " x " +
                                  format_double(dh) + " pixels (scale " + format_double(o.scale) +
                                  "), more than the limits allow");
-    const std::int32_t w = static_cast<std::int32_t>(dw);
-    const std::int32_t h = static_cast<std::int32_t>(dh);
     if (resample) {
         // The sampling plan holds one kernel per output column and row; a huge sigma (a tiny
         // scale, or a huge sigma_scale) would make it larger than the image itself.
@@ -124,96 +103,165 @@ Status detect_segments(const ImageView& image, const LsdOptions& o, std::vector<
                                      " taps (sigma " + format_double(sigma) +
                                      "), more than the limits allow");
     }
+    w = static_cast<std::int32_t>(dw);
+    h = static_cast<std::int32_t>(dh);
+    return Status::success();
+}
 
-    LsdWorkspace::Buffers& ws = workspace.buffers();
-    ScaledRows rows;
-    st = rows.init(image, o, w, h, ws);
-    if (!st.ok()) return st;
-    const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    if (region) {
-        region->width = w;
-        region->height = h;
-        region->labels.assign(n, 0);
-    }
-    if (w < 2 || h < 2) return Status::success();  // no 2x2 gradient anywhere
+// The constants of one detection on a w x h scaled image.
+struct Thresholds {
+    double prec = 0;      // angle tolerance tau, radians
+    double p = 0;         // tau / pi: probability that a random pixel is aligned
+    double cos_prec = 0;  // cos(tau), for the dot-product alignment test
+    double rho = 0;       // gradient norm threshold q / sin(tau) (paper §2.3)
+    double log_nt = 0;    // log10 of the number of tests
+    double min_reg_size = 0;
+};
 
-    const double prec = kPi * o.angle_tolerance_deg / 180.0;
-    const double p = o.angle_tolerance_deg / 180.0;
-    const double cos_prec = std::cos(prec);
-    const double rho = o.quant / std::sin(prec);
-    compute_gradient_and_order(rows, w, h, rho, o.n_bins, ws);
-
+Thresholds thresholds_of(const LsdOptions& o, std::int32_t w, std::int32_t h) {
+    Thresholds t;
+    t.prec = lsd::kPi * o.angle_tolerance_deg / 180.0;
+    t.p = o.angle_tolerance_deg / 180.0;
+    t.cos_prec = std::cos(t.prec);
+    t.rho = o.quant / std::sin(t.prec);
     // Number of tests: (w h)^(5/2) rectangles times 11 precisions (§2.6, §5.1), on the scaled
     // image (docs/lsd.md#number-of-tests). Regions smaller than min_reg_size cannot be meaningful
     // even if every pixel is aligned, so they are not approximated at all.
-    const double log_nt =
-        5.0 * (std::log10(static_cast<double>(w)) + std::log10(static_cast<double>(h))) / 2.0 +
-        std::log10(11.0);
-    const double min_reg_size =
-        static_cast<double>(static_cast<long long>(-log_nt / std::log10(p)));
+    t.log_nt = 5.0 * (std::log10(static_cast<double>(w)) + std::log10(static_cast<double>(h))) / 2.0 +
+               std::log10(11.0);
+    t.min_reg_size = static_cast<double>(static_cast<long long>(-t.log_nt / std::log10(t.p)));
+    return t;
+}
 
-    Field f;
-    f.dir = ws.dir.data();
-    f.modgrad = ws.modgrad.data();
-    f.used = ws.used.data();
-    f.width = w;
-    f.height = h;
-    const std::size_t sw = static_cast<std::size_t>(w);
+// One candidate from a free seed (Algorithm 1's loop body): grow its region (§3), approximate
+// it by a rectangle (§4), refine the rectangle (§4.3), improve it and compute its NFA (§5).
+// True when it is meaningful (-log10 NFA > log_eps); `rect` and `log_nfa` are then the segment.
+// Pixels of a rejected region stay used: they cannot seed again (docs/lsd.md#the-main-loop).
+bool candidate_from_seed(const lsd::Field& f, lsd::Pixel seed, const Thresholds& t,
+                         const LsdOptions& o, lsd::Region& reg, std::vector<double>& log_gamma,
+                         lsd::Rect& rect, double& log_nfa) {
+    using namespace lsd;
+    const Dir sum_dir = region_grow(f, seed, t.prec, t.cos_prec, reg);
+    if (static_cast<double>(reg.size()) < t.min_reg_size) return false;
+    const double region_angle = std::atan2(sum_dir.s, sum_dir.c);
+    rect = region_to_rect(f, reg, region_angle, t.prec, t.p);
+    if (!refine_rectangle(f, reg, t.prec, t.p, o.density_threshold, rect)) return false;
+    log_nfa = rect_improve(f, rect, t.log_nt, o.log_eps, log_gamma);
+    return log_nfa > o.log_eps;
+}
+
+// A rectangle of the scaled image as a segment of the input image, in LSD's centre-origin frame:
+// the gradient of pixel (x, y) sits at (x + 0.5, y + 0.5) of the scaled image.
+Segment to_segment(const lsd::Rect& rect, double log_nfa, const LsdOptions& o) {
+    Segment seg;
+    seg.a = {rect.x1 + 0.5, rect.y1 + 0.5};
+    seg.b = {rect.x2 + 0.5, rect.y2 + 0.5};
+    seg.width = rect.width;
+    if (o.scale != 1.0) {
+        seg.a = {seg.a.x / o.scale, seg.a.y / o.scale};
+        seg.b = {seg.b.x / o.scale, seg.b.y / o.scale};
+        seg.width /= o.scale;
+    }
+    seg.p = rect.p;
+    seg.log_nfa = log_nfa;
+    return seg;
+}
+
+// The loop over the seeds in pseudo-order (§2.5): every free seed gives a candidate, the
+// meaningful ones are appended to `segments` (and labelled in `labels` when not null).
+// budget_exhausted beyond limits.max_segments, with the first max_segments kept.
+Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& o,
+                    lsd::Buffers& ws, std::vector<Segment>& segments,
+                    std::vector<std::int32_t>* labels) {
+    using namespace lsd;
+    const std::size_t sw = static_cast<std::size_t>(f.width);
+    const std::size_t n = sw * static_cast<std::size_t>(f.height);
     constexpr std::size_t kPrefetchAhead = 12;
-
     const std::size_t n_order = ws.order.size();
     const std::uint32_t* order = ws.order.data();
     Region reg(ws.region);
+    Rect rect;
+    double log_nfa = 0.0;
     for (std::size_t oi = 0; oi < n_order; ++oi) {
         const std::uint32_t s = order[oi];
 #if defined(__GNUC__)
         // Seeds come in gradient order, i.e. scattered over the image: fetch the data of a seed
         // a little ahead (its mark and the three rows region growing reads first).
         if (oi + kPrefetchAhead < n_order) {
-            const std::size_t t = order[oi + kPrefetchAhead];
-            __builtin_prefetch(f.used + t);
-            __builtin_prefetch(f.dir + t);
-            if (t >= sw) __builtin_prefetch(f.dir + (t - sw));
-            if (t + sw < n) __builtin_prefetch(f.dir + (t + sw));
+            const std::size_t ahead = order[oi + kPrefetchAhead];
+            __builtin_prefetch(f.used + ahead);
+            __builtin_prefetch(f.dir + ahead);
+            if (ahead >= sw) __builtin_prefetch(f.dir + (ahead - sw));
+            if (ahead + sw < n) __builtin_prefetch(f.dir + (ahead + sw));
         }
 #endif
-        if (ws.used[s]) continue;
-        const Pixel seed{static_cast<std::int32_t>(s % static_cast<std::uint32_t>(w)),
-                         static_cast<std::int32_t>(s / static_cast<std::uint32_t>(w))};
-        const Dir sum_dir = region_grow(f, seed, prec, cos_prec, reg);
-        // Pixels of a rejected region stay used: they cannot seed again (docs/lsd.md#the-main-loop).
-        if (static_cast<double>(reg.size()) < min_reg_size) continue;
-        const double region_angle = std::atan2(sum_dir.s, sum_dir.c);
-        Rect rect = region_to_rect(f, reg, region_angle, prec, p);
-        if (!refine(f, reg, prec, p, o.density_threshold, rect)) continue;
-        const double lnfa = rect_improve(f, rect, log_nt, o.log_eps, ws.log_gamma);
-        if (!(lnfa > o.log_eps)) continue;
-
+        if (f.used[s]) continue;
+        const Pixel seed{static_cast<std::int32_t>(s % static_cast<std::uint32_t>(f.width)),
+                         static_cast<std::int32_t>(s / static_cast<std::uint32_t>(f.width))};
+        if (!candidate_from_seed(f, seed, t, o, reg, ws.log_gamma, rect, log_nfa)) continue;
         if (static_cast<std::int64_t>(segments.size()) >= o.limits.max_segments)
             return Status::error(StatusCode::budget_exhausted,
                                  "lsd: stopped at " + std::to_string(segments.size()) +
                                      " segments (limits.max_segments)");
-        // The gradient of pixel (x, y) sits at (x + 0.5, y + 0.5) of the scaled image.
-        Segment seg;
-        seg.a = {rect.x1 + 0.5, rect.y1 + 0.5};
-        seg.b = {rect.x2 + 0.5, rect.y2 + 0.5};
-        seg.width = rect.width;
-        if (resample) {
-            seg.a = {seg.a.x / o.scale, seg.a.y / o.scale};
-            seg.b = {seg.b.x / o.scale, seg.b.y / o.scale};
-            seg.width /= o.scale;
-        }
-        seg.p = rect.p;
-        seg.log_nfa = lnfa;
-        segments.push_back(seg);
-        if (region) {
+        segments.push_back(to_segment(rect, log_nfa, o));
+        if (labels) {
             const std::int32_t label = static_cast<std::int32_t>(segments.size());
             for (const Pixel& q : reg)
-                region->labels[static_cast<std::size_t>(q.y) * static_cast<std::size_t>(w) +
-                               static_cast<std::size_t>(q.x)] = label;
+                (*labels)[static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x)] = label;
         }
     }
     return Status::success();
+}
+
+}  // namespace
+
+Status detect_segments(const ImageView& image, const LsdOptions& options,
+                       std::vector<Segment>& segments) {
+    LsdWorkspace workspace;
+    return detect_segments(image, options, segments, workspace, nullptr);
+}
+
+// Algorithm 1 of the LSD paper: check the request, scale the image (§2.1), gradient and
+// pseudo-order (§2.2-2.5), then the search over seeds. The results are built in locals and
+// moved into `segments` and `region` at the end (also for budget_exhausted, which keeps the
+// first max_segments segments as documented).
+Status detect_segments(const ImageView& image, const LsdOptions& o, std::vector<Segment>& segments,
+                       LsdWorkspace& workspace, LsdRegionImage* region) {
+    using namespace lsd;
+    segments.clear();
+    if (region) *region = LsdRegionImage{};
+    Status st = check_view(image, o.limits, "image");
+    if (st) st = check_options(o);
+    std::int32_t w = 0, h = 0;
+    if (st) st = check_scaled_size(image, o, w, h);
+    if (!st) return st;
+
+    Buffers& ws = WorkspaceAccess::buffers(workspace);
+    ScaledRows rows;
+    st = rows.init(image, o, w, h, ws);
+    if (!st) return st;
+    LsdRegionImage labels;
+    if (region) {
+        labels.width = w;
+        labels.height = h;
+        labels.labels.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
+    }
+    std::vector<Segment> found;
+    if (w >= 2 && h >= 2) {  // else no 2x2 gradient anywhere: nothing to find
+        const Thresholds t = thresholds_of(o, w, h);
+        compute_gradient_and_order(rows, w, h, t.rho, o.n_bins, ws);
+        Field f;
+        f.dir = ws.dir.data();
+        f.modgrad = ws.modgrad.data();
+        f.used = ws.used.data();
+        f.width = w;
+        f.height = h;
+        st = search_seeds(f, t, o, ws, found, region ? &labels.labels : nullptr);
+    }
+    if (!st && st.code != StatusCode::budget_exhausted) return st;
+    segments = std::move(found);
+    if (region) *region = std::move(labels);
+    return st;
 }
 
 }  // namespace ccm

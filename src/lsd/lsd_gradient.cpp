@@ -25,7 +25,7 @@
 namespace ccm::lsd {
 
 void compute_gradient_and_order(ScaledRows& rows, std::int32_t w, std::int32_t h, double rho,
-                                int n_bins, LsdWorkspace::Buffers& ws) {
+                                int n_bins, Buffers& ws) {
     const std::size_t sw = static_cast<std::size_t>(w);
     const std::size_t n = sw * static_cast<std::size_t>(h);
     // Every element is written below, so a reused workspace needs no clearing pass.

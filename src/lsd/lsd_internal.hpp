@@ -171,33 +171,39 @@ using UninitVector = std::vector<T, DefaultInitAllocator<T>>;
 
 }  // namespace lsd
 
-/// Everything the detector allocates in proportion to the image, kept for the next call.
-struct LsdWorkspace::Buffers {
+namespace lsd {
+
+/// Everything the detector allocates in proportion to the image, kept for the next call: what an
+/// LsdWorkspace holds (ccm/lsd.hpp keeps the type opaque).
+struct Buffers {
     // Input side: a few rows only (the scaled image is never stored whole).
     std::vector<double> src_row;          // one input row as gray doubles
     std::vector<double> row_cache;        // x-filtered input rows, cache_slots x out_w
     std::vector<std::int64_t> cache_tag;  // input row held by each slot, -1 = none
     std::vector<double> rows;             // two scaled rows for the 2x2 gradient
-    lsd::SamplingPlan plan_x, plan_y;
+    SamplingPlan plan_x, plan_y;
     std::vector<Image> gray_image;  // 0 or 1 image: to_gray result for colour input
     // Per scaled pixel.
     // Per scaled pixel; all written by compute_gradient_and_order before any read (bin_of: at
     // the defined pixels, the only ones read), hence not zeroed on resize.
-    lsd::UninitVector<lsd::Dir> dir;          // level-line direction, (0, 0) if undefined
-    lsd::UninitVector<double> modgrad;        // gradient norm
-    lsd::UninitVector<std::uint8_t> used;     // 0 free, 1 taken by a region (USED), 2 undefined
-    lsd::UninitVector<std::uint16_t> bin_of;  // pseudo-ordering bin rank (defined pixels only)
+    UninitVector<lsd::Dir> dir;          // level-line direction, (0, 0) if undefined
+    UninitVector<double> modgrad;        // gradient norm
+    UninitVector<std::uint8_t> used;     // 0 free, 1 taken by a region (USED), 2 undefined
+    UninitVector<std::uint16_t> bin_of;  // pseudo-ordering bin rank (defined pixels only)
     std::vector<std::uint32_t> bin_start;  // counting-sort offsets, n_bins + 1
-    lsd::UninitVector<std::uint32_t> order;  // defined pixels (linear index) in pseudo-order,
+    UninitVector<std::uint32_t> order;  // defined pixels (linear index) in pseudo-order,
                                              // written in full after its resize
     // Per region / rectangle.
-    std::vector<lsd::Pixel> region;  // buffer of the region being grown
+    std::vector<Pixel> region;  // buffer of the region being grown
     std::vector<double> log_gamma;   // lnΓ(i) for integer i, NaN = not computed yet
 
     std::size_t reserved_bytes() const;
 };
 
-namespace lsd {
+/// The buffers of a workspace, for the files of src/lsd/ (LsdWorkspace's friend).
+struct WorkspaceAccess {
+    static Buffers& buffers(LsdWorkspace& workspace) { return *workspace.buffers_; }
+};
 
 /// The scaled image, its size and the gradient fields the later steps read.
 struct Field {
@@ -218,7 +224,7 @@ public:
     /// Checks the samples (a non-finite float is invalid_argument), converts colour to gray and
     /// prepares the filters for an out_w x out_h result. `image` must be valid (check_view).
     Status init(const ImageView& image, const LsdOptions& o, std::int32_t out_w, std::int32_t out_h,
-                LsdWorkspace::Buffers& ws);
+                Buffers& ws);
     /// Row y of the result into out[0 .. out_w). Rows must be asked for in increasing order.
     void row(std::int32_t y, double* out);
 
@@ -227,7 +233,7 @@ private:
     const double* filtered_row(std::int64_t y);
 
     ImageView src_;  // gray (channel 0 is read)
-    LsdWorkspace::Buffers* ws_ = nullptr;
+    Buffers* ws_ = nullptr;
     bool resample_ = false;
     std::int32_t out_w_ = 0;
     std::int64_t slots_ = 0;
@@ -240,7 +246,7 @@ private:
 /// by gradient norm in n_bins bins (§2.5; x-major order inside a bin, bins from the largest).
 /// Fills ws.dir, ws.modgrad, ws.used (0 or 2) and ws.order.
 void compute_gradient_and_order(ScaledRows& rows, std::int32_t w, std::int32_t h, double rho,
-                                int n_bins, LsdWorkspace::Buffers& ws);
+                                int n_bins, Buffers& ws);
 
 // --- lsd_region.cpp -------------------------------------------------------------------------
 
@@ -253,9 +259,10 @@ Dir region_grow(const Field& f, Pixel seed, double tol, double cos_tol, Region& 
 Rect region_to_rect(const Field& f, const Region& region, double region_angle, double prec,
                     double p);
 
-/// Density refinement (paper §4.3): may shrink the region and release pixels. False when the
-/// region is rejected.
-bool refine(const Field& f, Region& region, double prec, double p, double density_threshold,
+/// Rectangle refinement (paper §4.3): when the rectangle is too sparse, regrows the region with a
+/// fitted tolerance and then shrinks it around the seed (releasing pixels). False when the
+/// region is rejected. ("Refine" alone names Delaunay refinement elsewhere in ccm.)
+bool refine_rectangle(const Field& f, Region& region, double prec, double p, double density_threshold,
             Rect& rect);
 
 // --- lsd_nfa.cpp ----------------------------------------------------------------------------

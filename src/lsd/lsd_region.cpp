@@ -235,8 +235,8 @@ bool reduce_radius(const Field& f, Region& region, double region_angle, double p
 
 }  // namespace
 
-bool refine(const Field& f, Region& region, double prec, double p, double density_threshold,
-            Rect& rect) {
+bool refine_rectangle(const Field& f, Region& region, double prec, double p,
+                      double density_threshold, Rect& rect) {
     if (density_of(region, rect) >= density_threshold) return true;
 
     // First remedy: a tolerance fitted to the angles near the seed (twice their standard

@@ -131,7 +131,7 @@ Status check_finite(const ImageView& v) {
 }  // namespace
 
 Status ScaledRows::init(const ImageView& image, const LsdOptions& o, std::int32_t out_w,
-                        std::int32_t out_h, LsdWorkspace::Buffers& ws) {
+                        std::int32_t out_h, Buffers& ws) {
     ws_ = &ws;
     out_w_ = out_w;
     resample_ = o.scale != 1.0;
