@@ -273,10 +273,11 @@ TEST_CASE("lsd: deterministic, workspace reuse changes nothing, region image con
         CHECK(s2[i].b == s3[i].b);
         CHECK(s2[i].log_nfa == s3[i].log_nfa);
     }
-    // Scratch memory is linear in the image size: about 31 bytes per scaled pixel (direction,
-    // norm, marks, bin, order), i.e. about 20 per input pixel at scale 0.8, plus small buffers.
+    // Scratch memory is linear in the image size: 9 bytes per scaled pixel (the scaled image as
+    // doubles, the marks) and 4 per pixel with a defined angle (the pseudo-order), at most 13 per
+    // scaled pixel (240 x 160 for the larger image), plus small buffers.
     CHECK(ws.reserved_bytes() > 0);
-    CHECK(ws.reserved_bytes() <= 32 * 300 * 200 + 200000);
+    CHECK(ws.reserved_bytes() <= 13 * 240 * 160 + 200000);
     ws.clear();
     CHECK(ws.reserved_bytes() == 0);
     CHECK(region.width == static_cast<int>(std::ceil(141 * 0.8)));

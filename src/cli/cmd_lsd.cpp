@@ -179,7 +179,7 @@ int cmd_lsd(int argc, char** argv) {
     const std::string name = in_path == "-" ? std::string("<stdin>") : in_path;
     st = load_image_from_memory(bytes.data(), bytes.size(), image, opt.limits, name.c_str());
     if (!st.ok()) return fail(kName, st);
-    bytes = {};
+    bytes = std::vector<std::uint8_t>{};  // released (assigning {} would keep the capacity)
 
     std::vector<Segment> segs;
     LsdWorkspace ws;

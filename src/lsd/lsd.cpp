@@ -41,10 +41,9 @@ std::size_t bytes_of(const std::vector<T, A>& v) {
 
 std::size_t lsd::Buffers::reserved_bytes() const {
     std::size_t total = bytes_of(src_row) + bytes_of(row_cache) + bytes_of(cache_tag) +
-                        bytes_of(rows) + bytes_of(plan_x.index) + bytes_of(plan_x.weight) +
+                        bytes_of(plan_x.index) + bytes_of(plan_x.weight) +
                         bytes_of(plan_x.first) + bytes_of(plan_y.index) + bytes_of(plan_y.weight) +
-                        bytes_of(gray_image) + bytes_of(dir) + bytes_of(modgrad) + bytes_of(used) +
-                        bytes_of(bin_of) + bytes_of(bin_start) + bytes_of(order) +
+                        bytes_of(gray_image) + bytes_of(image) + bytes_of(used) + bytes_of(bin_start) + bytes_of(order) +
                         bytes_of(region) + bytes_of(log_gamma);
     for (const Image& im : gray_image) total += bytes_of(im.bytes);
     return total;
@@ -190,9 +189,9 @@ Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& 
         if (oi + kPrefetchAhead < n_order) {
             const std::size_t ahead = order[oi + kPrefetchAhead];
             __builtin_prefetch(f.used + ahead);
-            __builtin_prefetch(f.dir + ahead);
-            if (ahead >= sw) __builtin_prefetch(f.dir + (ahead - sw));
-            if (ahead + sw < n) __builtin_prefetch(f.dir + (ahead + sw));
+            __builtin_prefetch(f.image + ahead);
+            if (ahead >= sw) __builtin_prefetch(f.image + (ahead - sw));
+            if (ahead + sw < n) __builtin_prefetch(f.image + (ahead + sw));
         }
 #endif
         if (f.used[s]) continue;
@@ -251,8 +250,7 @@ Status detect_segments(const ImageView& image, const LsdOptions& o, std::vector<
         const Thresholds t = thresholds_of(o, w, h);
         compute_gradient_and_order(rows, w, h, t.rho, o.n_bins, ws);
         Field f;
-        f.dir = ws.dir.data();
-        f.modgrad = ws.modgrad.data();
+        f.image = ws.image.data();
         f.used = ws.used.data();
         f.width = w;
         f.height = h;

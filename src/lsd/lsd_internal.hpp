@@ -180,22 +180,22 @@ struct Buffers {
     std::vector<double> src_row;          // one input row as gray doubles
     std::vector<double> row_cache;        // x-filtered input rows, cache_slots x out_w
     std::vector<std::int64_t> cache_tag;  // input row held by each slot, -1 = none
-    std::vector<double> rows;             // two scaled rows for the 2x2 gradient
     SamplingPlan plan_x, plan_y;
     std::vector<Image> gray_image;  // 0 or 1 image: to_gray result for colour input
-    // Per scaled pixel.
-    // Per scaled pixel; all written by compute_gradient_and_order before any read (bin_of: at
-    // the defined pixels, the only ones read), hence not zeroed on resize.
-    UninitVector<lsd::Dir> dir;          // level-line direction, (0, 0) if undefined
-    UninitVector<double> modgrad;        // gradient norm
+    // Per scaled pixel, 9 bytes: the scaled image and the marks. The gradient, the level-line
+    // direction and the norm of a pixel are not stored but recomputed from its 2x2 square of the
+    // scaled image when needed (Field::dir, Field::norm): the same operations on the same
+    // doubles give the same bits, and storing them (24 bytes per pixel) is what made LSD's
+    // scratch memory about 20 bytes per input pixel. Both are written in full by
+    // compute_gradient_and_order before any read, hence not zeroed on resize.
+    UninitVector<double> image;          // the scaled image, row-major
     UninitVector<std::uint8_t> used;     // 0 free, 1 taken by a region (USED), 2 undefined
-    UninitVector<std::uint16_t> bin_of;  // pseudo-ordering bin rank (defined pixels only)
     std::vector<std::uint32_t> bin_start;  // counting-sort offsets, n_bins + 1
-    UninitVector<std::uint32_t> order;  // defined pixels (linear index) in pseudo-order,
-                                             // written in full after its resize
+    UninitVector<std::uint32_t> order;     // defined pixels (linear index) in pseudo-order,
+                                           // written in full after its resize
     // Per region / rectangle.
-    std::vector<Pixel> region;  // buffer of the region being grown
-    std::vector<double> log_gamma;   // lnΓ(i) for integer i, NaN = not computed yet
+    std::vector<Pixel> region;             // buffer of the region being grown
+    std::vector<double> log_gamma;         // lnΓ(i) for integer i, NaN = not computed yet
 
     std::size_t reserved_bytes() const;
 };
@@ -205,13 +205,43 @@ struct WorkspaceAccess {
     static Buffers& buffers(LsdWorkspace& workspace) { return *workspace.buffers_; }
 };
 
-/// The scaled image, its size and the gradient fields the later steps read.
+/// The 2x2 gradient of the pixel whose square starts at image[j] (paper §2.2): its norm, and the
+/// level-line direction as a unit vector (the gradient turned by 90 degrees, angle atan2(gx, -gy),
+/// which keeps the light/dark polarity). A = image[j], B = its right neighbour, C = the pixel
+/// below, D = below right: gx = (B + D) - (A + C), gy = (C + D) - (A + B), via the two diagonals;
+/// |(gx, gy)| = 2 norm exactly. Every use goes through this one function, so that the stored-once
+/// and the recomputed values are the same bits.
+struct Gradient {
+    Dir dir;
+    double norm;
+};
+inline Gradient gradient_at(const double* image, std::size_t j, std::size_t stride) {
+    const double d1 = image[j + stride + 1] - image[j];
+    const double d2 = image[j + 1] - image[j + stride];
+    const double gx = d1 + d2;
+    const double gy = d1 - d2;
+    const double norm = std::sqrt((gx * gx + gy * gy) / 4.0);
+    const double inv = 1.0 / (2.0 * norm);
+    return {{-gy * inv, gx * inv}, norm};
+}
+
+/// The scaled image, its size and the marks: what the steps after the gradient read.
 struct Field {
-    const Dir* dir = nullptr;
-    const double* modgrad = nullptr;
+    const double* image = nullptr;
     std::uint8_t* used = nullptr;
     std::int32_t width = 0;
     std::int32_t height = 0;
+
+    /// Level-line direction of pixel j (y * width + x); (0, 0) when its angle is undefined (a
+    /// small gradient, the last row or column: marked 2, and never read past the image).
+    Dir dir(std::size_t j) const {
+        if (used[j] == 2) return {0.0, 0.0};
+        return gradient_at(image, j, static_cast<std::size_t>(width)).dir;
+    }
+    /// Gradient norm of a pixel with a defined angle.
+    double norm(std::size_t j) const {
+        return gradient_at(image, j, static_cast<std::size_t>(width)).norm;
+    }
 };
 
 // --- lsd_sampling.cpp -----------------------------------------------------------------------
@@ -225,7 +255,8 @@ public:
     /// prepares the filters for an out_w x out_h result. `image` must be valid (check_view).
     Status init(const ImageView& image, const LsdOptions& o, std::int32_t out_w, std::int32_t out_h,
                 Buffers& ws);
-    /// Row y of the result into out[0 .. out_w). Rows must be asked for in increasing order.
+    /// Row y of the result into out[0 .. out_w). Rows must be asked for in increasing order, and
+    /// `out` must not be a row buffer of this object.
     void row(std::int32_t y, double* out);
 
 private:
@@ -244,7 +275,7 @@ private:
 
 /// 2x2 gradient, level-line angles with threshold rho (paper §2.2–2.3) and the pseudo-ordering
 /// by gradient norm in n_bins bins (§2.5; x-major order inside a bin, bins from the largest).
-/// Fills ws.dir, ws.modgrad, ws.used (0 or 2) and ws.order.
+/// Fills ws.image (the scaled image), ws.used (0 or 2) and ws.order.
 void compute_gradient_and_order(ScaledRows& rows, std::int32_t w, std::int32_t h, double rho,
                                 int n_bins, Buffers& ws);
 

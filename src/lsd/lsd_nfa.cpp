@@ -153,18 +153,17 @@ int rect_count(const Field& f, const Rect& r, const double* prec, int m, int* k)
         if (y0 > y1) continue;
         const std::size_t x = static_cast<std::size_t>(xd);
         const int ya = static_cast<int>(y0), yb = static_cast<int>(y1);
-        const Dir* col = f.dir + x;
         n += yb - ya + 1;
         if (m == 1 && all_dot) {
             int kk = 0;
             for (int y = ya; y <= yb; ++y) {
-                const Dir d = col[static_cast<std::size_t>(y) * sw];
+                const Dir d = f.dir(static_cast<std::size_t>(y) * sw + x);
                 kk += (d.c * r.dx + d.s * r.dy >= cos_prec[0]) ? 1 : 0;
             }
             k[0] += kk;
         } else {
             for (int y = ya; y <= yb; ++y) {
-                const Dir d = col[static_cast<std::size_t>(y) * sw];
+                const Dir d = f.dir(static_cast<std::size_t>(y) * sw + x);
                 const double dot = d.c * r.dx + d.s * r.dy;
                 for (int j = 0; j < m; ++j) {
                     if (dot_test[j])

@@ -23,7 +23,7 @@ namespace {
 Dir region_grow_by_angle(const Field& f, Pixel seed, double tol, Region& region) {
     const std::size_t sw = static_cast<std::size_t>(f.width);
     const std::size_t s = static_cast<std::size_t>(seed.y) * sw + static_cast<std::size_t>(seed.x);
-    double theta = dir_angle(f.dir[s]);
+    double theta = dir_angle(f.dir(s));
     double sx = std::cos(theta);
     double sy = std::sin(theta);
     f.used[s] = 1;
@@ -37,7 +37,7 @@ Dir region_grow_by_angle(const Field& f, Pixel seed, double tol, Region& region)
                 const std::size_t j =
                     static_cast<std::size_t>(yy) * sw + static_cast<std::size_t>(xx);
                 if (f.used[j]) continue;
-                const double a = dir_angle(f.dir[j]);
+                const double a = dir_angle(f.dir(j));
                 if (!is_aligned(a, theta, tol)) continue;
                 f.used[j] = 1;
                 region.push_back({xx, yy});
@@ -72,10 +72,12 @@ Dir region_grow(const Field& f, Pixel seed, double tol, double cos_tol, Region& 
     const std::ptrdiff_t sw = w;
     const std::size_t s0 = static_cast<std::size_t>(seed.y) * static_cast<std::size_t>(w) +
                            static_cast<std::size_t>(seed.x);
-    const Dir* dir = f.dir;
+    const double* image = f.image;
+    const std::size_t stride = static_cast<std::size_t>(w);
     std::uint8_t* used = f.used;
-    double sx = dir[s0].c;
-    double sy = dir[s0].s;
+    const Dir d0 = gradient_at(image, s0, stride).dir;
+    double sx = d0.c;
+    double sy = d0.s;
     double thr = cos_tol * std::sqrt(sx * sx + sy * sy);
     used[s0] = 1;
     // Offsets of the 8 neighbours in visiting order, and their (dx, dy).
@@ -95,7 +97,7 @@ Dir region_grow(const Field& f, Pixel seed, double tol, double cos_tol, Region& 
             for (int k = 0; k < 8; ++k) {
                 const std::ptrdiff_t j = c + offsets[k];
                 if (used[j]) continue;  // taken, or undefined (2)
-                const Dir d = dir[j];
+                const Dir d = gradient_at(image, static_cast<std::size_t>(j), stride).dir;
                 if (!(d.c * sx + d.s * sy >= thr)) continue;
                 used[j] = 1;
                 if (count == cap) px = grow_region(region, count, cap);
@@ -113,7 +115,7 @@ Dir region_grow(const Field& f, Pixel seed, double tol, double cos_tol, Region& 
                 const std::size_t j = static_cast<std::size_t>(yy) * static_cast<std::size_t>(w) +
                                       static_cast<std::size_t>(xx);
                 if (used[j]) continue;
-                const Dir d = dir[j];
+                const Dir d = gradient_at(image, j, stride).dir;
                 if (!(d.c * sx + d.s * sy >= thr)) continue;
                 used[j] = 1;
                 if (count == cap) px = grow_region(region, count, cap);
@@ -159,8 +161,7 @@ Rect region_to_rect(const Field& f, const Region& region, double region_angle, d
     // Centre of mass, pixels weighted by their gradient norm.
     double cx = 0.0, cy = 0.0, sum = 0.0;
     for (const Pixel& q : region) {
-        const double wgt =
-            f.modgrad[static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x)];
+        const double wgt = f.norm(static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x));
         cx += q.x * wgt;
         cy += q.y * wgt;
         sum += wgt;
@@ -169,8 +170,7 @@ Rect region_to_rect(const Field& f, const Region& region, double region_angle, d
     cy /= sum;
     double ixx = 0.0, iyy = 0.0, ixy = 0.0;
     for (const Pixel& q : region) {
-        const double wgt =
-            f.modgrad[static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x)];
+        const double wgt = f.norm(static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x));
         const double ex = q.x - cx, ey = q.y - cy;
         ixx += ey * ey * wgt;
         iyy += ex * ex * wgt;
@@ -244,7 +244,7 @@ bool refine_rectangle(const Field& f, Region& region, double prec, double p,
     // precision, as LSD 1.6 does (docs/lsd.md#regions-rectangles-and-refinement).
     const std::size_t sw = static_cast<std::size_t>(f.width);
     const Pixel seed = region[0];
-    const Dir dc = f.dir[static_cast<std::size_t>(seed.y) * sw + static_cast<std::size_t>(seed.x)];
+    const Dir dc = f.dir(static_cast<std::size_t>(seed.y) * sw + static_cast<std::size_t>(seed.x));
     double sum = 0.0, s_sum = 0.0;
     int n = 0;
     for (const Pixel& q : region) {
@@ -252,7 +252,7 @@ bool refine_rectangle(const Field& f, Region& region, double prec, double p,
         f.used[j] = 0;
         if (dist(seed.x, seed.y, q.x, q.y) < rect.width) {
             // Signed angle from the seed's direction to this pixel's, in (-pi, pi].
-            const Dir dj = f.dir[j];
+            const Dir dj = f.dir(j);
             const double d = std::atan2(dc.c * dj.s - dc.s * dj.c, dc.c * dj.c + dc.s * dj.s);
             sum += d;
             s_sum += d * d;
