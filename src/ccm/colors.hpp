@@ -38,6 +38,9 @@ struct FitOptions {
     /// faces too small to matter are affected. 0 gives the plain least squares (may not converge
     /// when AᵀA is singular).
     double regularization = 1e-9;
+    /// Threads, >= 1: the error passes run in bands of rows and the channels' solves side by
+    /// side. The result is the same, bit for bit, for every count (docs/threads.md).
+    int threads = 1;
 };
 
 /// Result of fit_colors. Colours are on the 0..255 scale (16-bit images are divided by 257),
@@ -69,8 +72,8 @@ inline double nrms_percent(double re, std::size_t n) {
 
 /// Least-squares colours of the faces of `coverage` for `image` (same width and height).
 /// Errors: invalid_argument when the sizes differ, the image view is invalid, has a NaN or
-/// infinite sample, or the options are out of range (negative or NaN tolerance / λ). Not
-/// reaching the tolerance within max_iterations is not an error: the colours are still the best
+/// infinite sample, or the options are out of range (negative or NaN tolerance / λ,
+/// threads < 1). Not reaching the tolerance within max_iterations is not an error: the colours are still the best
 /// iterate (never worse than the means in RE, up to rounding) and `converged` is false.
 /// Deterministic.
 Status fit_colors(const Coverage& coverage, const ImageView& image, const FitOptions& options,

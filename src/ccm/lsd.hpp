@@ -24,6 +24,9 @@ struct LsdOptions {
     double log_eps = 0.0;               ///< detection threshold: -log10(NFA) > log_eps
     double density_threshold = 0.7;     ///< minimal density of region points in the rectangle
     int n_bins = 1024;                  ///< bins in the pseudo-ordering of gradient magnitudes
+    /// Threads for the data-parallel steps (the sub-sampling and the gradient field), >= 1. The
+    /// output is the same, bit for bit, for every count (docs/threads.md).
+    int threads = 1;
     /// Bounds on the input and on the scaled image (a huge `scale` is refused, not allocated).
     Limits limits{};
 };
@@ -89,8 +92,9 @@ private:
 /// Errors (segments left empty unless stated): invalid_argument for an empty or malformed view,
 /// a NaN or infinite float sample, or an option outside LSD's domain (scale <= 0, sigma_scale <= 0,
 /// quant < 0, angle_tolerance_deg outside (0, 180), density_threshold outside [0, 1],
-/// n_bins <= 0, any non-finite option); limit_exceeded when the input, the scaled image or the
-/// Gaussian kernel (tiny scale or huge sigma_scale) is larger than options.limits allow;
+/// n_bins <= 0, threads < 1, any non-finite option); limit_exceeded when the input, the scaled
+/// image or the Gaussian kernel (tiny scale or huge sigma_scale) is larger than options.limits
+/// allow;
 /// budget_exhausted when more than limits.max_segments segments are found (the first
 /// max_segments are kept). Images too small to hold a segment (fewer than 2 scaled pixels in
 /// either direction, or constant) give an empty result and ok.

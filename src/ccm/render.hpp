@@ -36,13 +36,15 @@ struct RenderOptions {
     /// Used at the output resolution (tiling tolerance, limits). The tolerance is in output
     /// pixels, so it is scaled by the output/input area ratio internally.
     CoverageOptions coverage;
+    /// Threads filling the output pixels (row bands), >= 1; the same image for every count.
+    int threads = 1;
 };
 
 /// Renders `mesh`, which tiles [0, width] x [0, height], into an out_width x out_height 8-bit
 /// image with `channels` channels (the mesh is scaled by out_width / width horizontally and
 /// out_height / height vertically, so any aspect works). Exact box-filter anti-aliasing.
 /// Errors: those of compute_coverage at the output size; invalid_argument when channels is not
-/// 1 or 3, colors.size() != faces × channels, or a colour is NaN.
+/// 1 or 3, colors.size() != faces × channels, a colour is NaN, or options.threads < 1.
 Status render_mesh(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
                    const std::vector<double>& colors, std::int32_t channels, std::int32_t out_width,
                    std::int32_t out_height, const RenderOptions& options, Image& out);
@@ -50,9 +52,10 @@ Status render_mesh(const PolygonMesh& mesh, std::int32_t width, std::int32_t hei
 /// The same picture from a coverage already computed at the output size (e.g. the pipeline's
 /// PipelineResult::coverage when the output has the image's size): no second coverage pass.
 /// Each pixel is Σ area × colour over its faces, rounded, as render_mesh does. Errors:
-/// invalid_argument for an empty coverage or colours that do not fit it (as render_mesh).
+/// invalid_argument for an empty coverage or colours that do not fit it (as render_mesh), or
+/// threads < 1. `threads` as RenderOptions::threads.
 Status render_coverage(const Coverage& coverage, const std::vector<double>& colors, std::int32_t channels,
-                       Image& out);
+                       Image& out, int threads = 1);
 
 struct SvgOptions {
     double stroke_width_px = 0.0;  ///< > 0: outline every face

@@ -48,6 +48,8 @@ int print_help(const char* help);
 /// Strict number parsing: the whole string must be a finite number (no trailing junk).
 bool parse_double(const char* text, double& out);
 bool parse_int(const char* text, std::int64_t& out);
+/// The default of --threads: every core the system reports (at least 1).
+int default_threads();
 
 /// Reads a file, or standard input when `path` is "-".
 Status read_input(const std::string& path, std::vector<std::uint8_t>& bytes);

@@ -6,12 +6,14 @@
 
 #include "ccm/io.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
 
 namespace ccm::cli {
 
@@ -73,6 +75,11 @@ Status write_output(const std::string& path, const void* data, std::size_t size)
     if (std::fwrite(data, 1, size, stdout) != size || std::fflush(stdout) != 0)
         return Status::error(StatusCode::io_error, "<stdout>: write error");
     return Status::success();
+}
+
+int default_threads() {
+    const unsigned cores = std::thread::hardware_concurrency();  // 0 when unknown
+    return cores == 0 ? 1 : static_cast<int>(std::min(cores, 256u));
 }
 
 }  // namespace ccm::cli

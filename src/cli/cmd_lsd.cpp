@@ -42,6 +42,8 @@ const char* const kHelpLsd =
     "  -P out.eps    draw the segments as Encapsulated PostScript\n"
     "  -S out.svg    draw the segments as SVG\n"
     "  -W width      line width in the EPS and SVG drawings                    (1.5)\n"
+    "  --threads N   threads for the sub-sampling and the gradient; same output\n"
+    "                for any N (not in LSD 1.6)                      (every core)\n"
     "  -h, --help    this text\n"
     "\n"
     "exit codes: 0 ok, 1 failure (message on stderr), 2 usage error\n";
@@ -108,6 +110,7 @@ std::string format_svg(const std::vector<Segment>& segs, std::int32_t w, std::in
 
 int cmd_lsd(int argc, char** argv) {
     LsdOptions opt;
+    opt.threads = default_threads();
     std::string in_path, out_path, reg_path, eps_path, svg_path;
     double line_width = 1.5;
     std::vector<std::string> positional;
@@ -116,6 +119,14 @@ int cmd_lsd(int argc, char** argv) {
         if (is_help(a)) return print_help(kHelpLsd);
         if (a[0] != '-' || a[1] == '\0') {
             positional.push_back(a);
+            continue;
+        }
+        if (std::strcmp(a, "--threads") == 0) {
+            std::int64_t t = 0;
+            if (i + 1 >= argc || !parse_int(argv[i + 1], t) || t < 1 || t > 256)
+                return usage_error(kName, "--threads needs an integer in [1, 256]");
+            opt.threads = static_cast<int>(t);
+            ++i;
             continue;
         }
         if (a[2] != '\0' || !std::strchr("scqaedbRPSW", a[1]))

@@ -91,6 +91,8 @@ const char* const kHelpRun =
     "                       PREFIX.json; for DIR input a directory of NAME.seg/.png/.pgm\n"
     "  --html FILE          also write the stage explorer: one self-contained HTML page with\n"
     "                       every stage as a layer over the photo (single IMAGE only)\n"
+    "  --threads N          threads inside each image's run; same output for any N\n"
+    "                       (default: every core)\n"
     "  -j, --jobs N         DIR: process N images at once; output and CSV rows stay in\n"
     "                       sorted order                                           (1)\n"
     "  --shard K/M          DIR: only the images at positions K, K+M, K+2M, ... (1-based)\n"
@@ -311,9 +313,11 @@ Status write_outputs(const std::string& prefix, const std::string& path, const I
         Image rec;
         // At the image's size the pipeline's coverage is the one render_mesh would compute.
         const bool same_size = ow == r.width && oh == r.height && r.coverage.width == ow && r.coverage.height == oh;
-        st = same_size ? render_coverage(r.coverage, r.fit.colors, r.fit.channels, rec)
+        RenderOptions ropt;
+        ropt.threads = cfg.pipeline.threads;
+        st = same_size ? render_coverage(r.coverage, r.fit.colors, r.fit.channels, rec, ropt.threads)
                        : render_mesh(r.polygons, r.width, r.height, r.fit.colors, r.fit.channels, ow, oh,
-                                     RenderOptions{}, rec);
+                                     ropt, rec);
         if (!st) return st;
         r.coverage = Coverage{};
         st = write_image(rec.view(), prefix + ".png", cfg.png_level);
@@ -582,6 +586,7 @@ bool parse_shard(const std::string& text, std::int64_t& k, std::int64_t& m) {
 
 int cmd_run(int argc, char** argv) {
     RunConfig cfg;
+    cfg.pipeline.threads = default_threads();
     std::string input, out;
     bool have_out = false;
     for (int i = 1; i < argc; ++i) {
@@ -674,6 +679,9 @@ int cmd_run(int argc, char** argv) {
         } else if (a == "--lsd-bins") {
             rc = need_int(iv, 1, std::int64_t{1} << 30);
             p.lsd.n_bins = static_cast<int>(iv);
+        } else if (a == "--threads") {
+            rc = need_int(iv, 1, 256);
+            p.threads = static_cast<int>(iv);
         } else if (a == "--jobs" || a == "-j") {
             rc = need_int(iv, 1, 4096);
             cfg.jobs = static_cast<int>(iv);

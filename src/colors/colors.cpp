@@ -8,6 +8,8 @@
 
 #include "ccm/colors.hpp"
 
+#include "ccm/detail/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -261,56 +263,72 @@ double solve_normal_equations(const NormalMatrix& m, const std::vector<double>& 
 // rounding error of the sum small.
 template <int N0, int N1>
 void errors_of_pair(const Coverage& cov, const ChannelSet& set, std::size_t i0, std::size_t i1,
-                    const double* colors_a, const double* colors_b, double* re_a, double* re_b) {
+                    const double* colors_a, const double* colors_b, int threads, double* re_a,
+                    double* re_b) {
     const std::size_t w = static_cast<std::size_t>(cov.width);
+    const std::size_t h = static_cast<std::size_t>(cov.height);
     const std::size_t nk = static_cast<std::size_t>(set.total);
     const std::size_t f0 = static_cast<std::size_t>(set.first[i0]);
     const std::size_t f1 = N1 > 0 ? static_cast<std::size_t>(set.first[i1]) : 0;
-    std::vector<double> row(w * nk);
-    double tot_a0 = 0, tot_b0 = 0, tot_a1 = 0, tot_b1 = 0;
-    for (std::int32_t y = 0; y < cov.height; ++y) {
-        set.load_row(y, row.data());
-        const std::uint32_t* faces = cov.pixel_face.data() + static_cast<std::size_t>(y) * w;
-        double a0 = 0, b0 = 0, a1 = 0, b1 = 0;
-        for (std::size_t x = 0; x < w; ++x) {
-            const double* px = &row[x * nk];
-            if ((faces[x] & Coverage::kMixed) == 0) {
-                // Most pixels lie inside one face: its colour is the reconstruction (the general
-                // loop below gives the same bits, 1.0 · c, only slower).
-                const std::size_t i = static_cast<std::size_t>(faces[x]) * nk;
-                for (std::size_t c = f0; c < f0 + N0; ++c) {
-                    const double da = px[c] - (colors_a ? colors_a[i + c] : 0.0);
-                    const double db = px[c] - (colors_b ? colors_b[i + c] : 0.0);
-                    a0 += da * da;
-                    b0 += db * db;
+    // Per row: its four sums (a0, b0, a1, b1), each row on any thread; summed in row order below.
+    std::vector<double> row_sums(4 * h);
+    std::vector<std::vector<double>> rows(detail::worker_count(threads, detail::band_count(h)));
+    detail::parallel_for(threads, detail::band_count(h), [&](std::size_t band, std::size_t worker) {
+        std::vector<double>& row = rows[worker];
+        row.resize(w * nk);
+        const std::size_t y_end = std::min(h, (band + 1) * detail::kRowsPerBand);
+        for (std::size_t y = band * detail::kRowsPerBand; y < y_end; ++y) {
+            set.load_row(static_cast<std::int32_t>(y), row.data());
+            const std::uint32_t* faces = cov.pixel_face.data() + y * w;
+            double a0 = 0, b0 = 0, a1 = 0, b1 = 0;
+            for (std::size_t x = 0; x < w; ++x) {
+                const double* px = &row[x * nk];
+                if ((faces[x] & Coverage::kMixed) == 0) {
+                    // Most pixels lie inside one face: its colour is the reconstruction (the general
+                    // loop below gives the same bits, 1.0 · c, only slower).
+                    const std::size_t i = static_cast<std::size_t>(faces[x]) * nk;
+                    for (std::size_t c = f0; c < f0 + N0; ++c) {
+                        const double da = px[c] - (colors_a ? colors_a[i + c] : 0.0);
+                        const double db = px[c] - (colors_b ? colors_b[i + c] : 0.0);
+                        a0 += da * da;
+                        b0 += db * db;
+                    }
+                    for (std::size_t c = f1; c < f1 + N1; ++c) {
+                        const double da = px[c] - (colors_a ? colors_a[i + c] : 0.0);
+                        const double db = px[c] - (colors_b ? colors_b[i + c] : 0.0);
+                        a1 += da * da;
+                        b1 += db * db;
+                    }
+                    continue;
                 }
-                for (std::size_t c = f1; c < f1 + N1; ++c) {
-                    const double da = px[c] - (colors_a ? colors_a[i + c] : 0.0);
-                    const double db = px[c] - (colors_b ? colors_b[i + c] : 0.0);
-                    a1 += da * da;
-                    b1 += db * db;
-                }
-                continue;
+                const PixelCoverage pc = cov.at(y * w + x);
+                auto mixed = [&](std::size_t c, double& sa, double& sb) {
+                    double va = 0, vb = 0;
+                    for (std::uint32_t k = 0; k < pc.count; ++k) {
+                        const std::size_t i = static_cast<std::size_t>(pc.faces[k]) * nk + c;
+                        if (colors_a) va += pc.areas[k] * colors_a[i];
+                        if (colors_b) vb += pc.areas[k] * colors_b[i];
+                    }
+                    const double da = px[c] - va, db = px[c] - vb;
+                    sa += da * da;
+                    sb += db * db;
+                };
+                for (std::size_t c = f0; c < f0 + N0; ++c) mixed(c, a0, b0);
+                for (std::size_t c = f1; c < f1 + N1; ++c) mixed(c, a1, b1);
             }
-            const PixelCoverage pc = cov.at(static_cast<std::size_t>(y) * w + x);
-            auto mixed = [&](std::size_t c, double& sa, double& sb) {
-                double va = 0, vb = 0;
-                for (std::uint32_t k = 0; k < pc.count; ++k) {
-                    const std::size_t i = static_cast<std::size_t>(pc.faces[k]) * nk + c;
-                    if (colors_a) va += pc.areas[k] * colors_a[i];
-                    if (colors_b) vb += pc.areas[k] * colors_b[i];
-                }
-                const double da = px[c] - va, db = px[c] - vb;
-                sa += da * da;
-                sb += db * db;
-            };
-            for (std::size_t c = f0; c < f0 + N0; ++c) mixed(c, a0, b0);
-            for (std::size_t c = f1; c < f1 + N1; ++c) mixed(c, a1, b1);
+            double* sums = &row_sums[4 * y];
+            sums[0] = a0;
+            sums[1] = b0;
+            sums[2] = a1;
+            sums[3] = b1;
         }
-        tot_a0 += a0;
-        tot_b0 += b0;
-        tot_a1 += a1;
-        tot_b1 += b1;
+    });
+    double tot_a0 = 0, tot_b0 = 0, tot_a1 = 0, tot_b1 = 0;
+    for (std::size_t y = 0; y < h; ++y) {
+        tot_a0 += row_sums[4 * y];
+        tot_b0 += row_sums[4 * y + 1];
+        tot_a1 += row_sums[4 * y + 2];
+        tot_b1 += row_sums[4 * y + 3];
     }
     re_a[i0] = tot_a0;
     re_b[i0] = tot_b0;
@@ -322,25 +340,26 @@ void errors_of_pair(const Coverage& cov, const ChannelSet& set, std::size_t i0, 
 
 template <int N0>
 void errors_of_pair_n0(const Coverage& cov, const ChannelSet& set, std::size_t i0, std::size_t i1,
-                       const double* colors_a, const double* colors_b, double* re_a, double* re_b) {
+                       const double* colors_a, const double* colors_b, int threads, double* re_a,
+                       double* re_b) {
     const std::int32_t n1 = i1 < set.count ? set.nc[i1] : 0;
     if (n1 == 0)
-        errors_of_pair<N0, 0>(cov, set, i0, i1, colors_a, colors_b, re_a, re_b);
+        errors_of_pair<N0, 0>(cov, set, i0, i1, colors_a, colors_b, threads, re_a, re_b);
     else if (n1 == 1)
-        errors_of_pair<N0, 1>(cov, set, i0, i1, colors_a, colors_b, re_a, re_b);
+        errors_of_pair<N0, 1>(cov, set, i0, i1, colors_a, colors_b, threads, re_a, re_b);
     else
-        errors_of_pair<N0, 3>(cov, set, i0, i1, colors_a, colors_b, re_a, re_b);
+        errors_of_pair<N0, 3>(cov, set, i0, i1, colors_a, colors_b, threads, re_a, re_b);
 }
 
 // RE of colours a and b (either may be null) for every image of the set: one pass over the
 // pixels per two images (a pipeline fits one or two).
 void errors_of(const Coverage& cov, const ChannelSet& set, const double* colors_a,
-               const double* colors_b, double* re_a, double* re_b) {
+               const double* colors_b, int threads, double* re_a, double* re_b) {
     for (std::size_t i0 = 0; i0 < set.count; i0 += 2) {
         if (set.nc[i0] == 1)
-            errors_of_pair_n0<1>(cov, set, i0, i0 + 1, colors_a, colors_b, re_a, re_b);
+            errors_of_pair_n0<1>(cov, set, i0, i0 + 1, colors_a, colors_b, threads, re_a, re_b);
         else
-            errors_of_pair_n0<3>(cov, set, i0, i0 + 1, colors_a, colors_b, re_a, re_b);
+            errors_of_pair_n0<3>(cov, set, i0, i0 + 1, colors_a, colors_b, threads, re_a, re_b);
     }
 }
 
@@ -431,7 +450,7 @@ Status reconstruction_error(const Coverage& cov, const ImageView& image,
         return bad("colors: " + std::to_string(colors.size()) + " colour values for " +
                    std::to_string(cov.face_count) + " faces");
     double unused = 0;
-    errors_of(cov, ChannelSet(&image, 1), colors.data(), nullptr, &re, &unused);
+    errors_of(cov, ChannelSet(&image, 1), colors.data(), nullptr, 1, &re, &unused);
     if (!std::isfinite(re)) {
         re = 0;
         return bad("colors: the image has a NaN or infinite sample");
@@ -455,6 +474,7 @@ Status fit_colors(const Coverage& cov, const ImageView* images, std::size_t coun
     if (!(options.relative_tolerance >= 0) || !(options.regularization >= 0) ||
         !std::isfinite(options.regularization))
         return bad("colors: relative_tolerance and regularization must be >= 0");
+    if (options.threads < 1) return bad("colors: threads must be >= 1");
     const ChannelSet set(images, count);
     const std::size_t nk = static_cast<std::size_t>(set.total);
     const std::size_t s = cov.face_count;
@@ -486,26 +506,31 @@ Status fit_colors(const Coverage& cov, const ImageView* images, std::size_t coun
         }
     }
 
-    // One solve per set channel, all with the same matrix.
+    // One solve per set channel, all with the same matrix; the channels are independent, so they
+    // run on up to `threads` threads with the same bits.
     std::vector<double> colors(s * nk, 0.0);
-    for (std::size_t i = 0; i < count; ++i) outs[i].converged = true;
-    std::vector<double> rhs(s), x(s);
-    for (std::size_t c = 0; c < nk; ++c) {
+    std::vector<std::uint32_t> iterations(nk, 0);
+    std::vector<double> residual(nk, 0.0);
+    detail::parallel_for(options.threads, nk, [&](std::size_t c, std::size_t) {
+        std::vector<double> rhs(s), x(s);
         for (std::size_t j = 0; j < s; ++j) {
             rhs[j] = b[j * nk + c];
             x[j] = mean[j * nk + c];
         }
-        std::uint32_t it = 0;
-        const double rel = solve_normal_equations(m, rhs, options.max_iterations, options.relative_tolerance, x, it);
-        ColorFit& out = outs[set.image_of[c]];
-        out.iterations = std::max(out.iterations, it);
-        out.relative_residual = std::max(out.relative_residual, rel);
-        if (!(rel <= options.relative_tolerance)) out.converged = false;
+        residual[c] = solve_normal_equations(m, rhs, options.max_iterations,
+                                             options.relative_tolerance, x, iterations[c]);
         for (std::size_t j = 0; j < s; ++j) colors[j * nk + c] = x[j];
+    });
+    for (std::size_t i = 0; i < count; ++i) outs[i].converged = true;
+    for (std::size_t c = 0; c < nk; ++c) {
+        ColorFit& out = outs[set.image_of[c]];
+        out.iterations = std::max(out.iterations, iterations[c]);
+        out.relative_residual = std::max(out.relative_residual, residual[c]);
+        if (!(residual[c] <= options.relative_tolerance)) out.converged = false;
     }
 
     std::vector<double> re(count), re_mean(count);
-    errors_of(cov, set, colors.data(), mean.data(), re.data(), re_mean.data());
+    errors_of(cov, set, colors.data(), mean.data(), options.threads, re.data(), re_mean.data());
 
     // Each image's share of the set, in its own layout.
     for (std::size_t i = 0; i < count; ++i) {

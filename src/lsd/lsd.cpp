@@ -40,12 +40,14 @@ std::size_t bytes_of(const std::vector<T, A>& v) {
 }  // namespace
 
 std::size_t lsd::Buffers::reserved_bytes() const {
-    std::size_t total = bytes_of(src_row) + bytes_of(row_cache) + bytes_of(cache_tag) +
-                        bytes_of(plan_x.index) + bytes_of(plan_x.weight) +
+    std::size_t total = bytes_of(row_caches) + bytes_of(plan_x.index) + bytes_of(plan_x.weight) +
                         bytes_of(plan_x.first) + bytes_of(plan_y.index) + bytes_of(plan_y.weight) +
-                        bytes_of(gray_image) + bytes_of(image) + bytes_of(used) + bytes_of(bin_start) + bytes_of(order) +
-                        bytes_of(region) + bytes_of(log_gamma);
+                        bytes_of(gray_image) + bytes_of(image) + bytes_of(used) +
+                        bytes_of(bin_start) + bytes_of(order) + bytes_of(region) +
+                        bytes_of(log_gamma);
     for (const Image& im : gray_image) total += bytes_of(im.bytes);
+    for (const RowCache& c : row_caches)
+        total += bytes_of(c.src_row) + bytes_of(c.rows) + bytes_of(c.tag) + bytes_of(c.tap_rows);
     return total;
 }
 
@@ -74,6 +76,7 @@ Status check_options(const LsdOptions& o) {
         o.density_threshold > 1.0)
         return bad_option("density_threshold", o.density_threshold, "[0, 1]");
     if (o.n_bins <= 0) return bad_option("n_bins", o.n_bins, "[1, inf)");
+    if (o.threads < 1) return bad_option("threads", o.threads, "[1, inf)");
     return Status::success();
 }
 
@@ -248,7 +251,7 @@ Status detect_segments(const ImageView& image, const LsdOptions& o, std::vector<
     std::vector<Segment> found;
     if (w >= 2 && h >= 2) {  // else no 2x2 gradient anywhere: nothing to find
         const Thresholds t = thresholds_of(o, w, h);
-        compute_gradient_and_order(rows, w, h, t.rho, o.n_bins, ws);
+        compute_gradient_and_order(rows, w, h, t.rho, o.n_bins, o.threads, ws);
         Field f;
         f.image = ws.image.data();
         f.used = ws.used.data();

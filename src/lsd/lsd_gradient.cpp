@@ -19,6 +19,8 @@
 
 #include "lsd/lsd_internal.hpp"
 
+#include "ccm/detail/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -27,23 +29,15 @@ namespace ccm::lsd {
 
 namespace {
 
-// The scaled image into ws.image, row by row, and the marks: 2 for a pixel whose angle is
-// undefined (norm <= rho, or no 2x2 square: last row and column), 0 otherwise. Returns the
-// number of defined pixels and their largest norm.
-std::size_t scale_and_mark(ScaledRows& rows, std::int32_t w, std::int32_t h, double rho,
-                           Buffers& ws, double& max_grad) {
+// The marks of rows [y0, y1) (y1 <= h - 1): 2 for a pixel whose angle is undefined (norm <= rho,
+// or the last column, which has no 2x2 square), 0 otherwise. Returns the number of defined
+// pixels and their largest norm.
+std::size_t mark_rows(const double* image, std::int32_t w, std::int32_t y0, std::int32_t y1,
+                      double rho, std::uint8_t* used, double& max_grad) {
     const std::size_t sw = static_cast<std::size_t>(w);
-    const std::size_t n = sw * static_cast<std::size_t>(h);
-    // Every element is written below, so a reused workspace needs no clearing pass.
-    ws.image.resize(n);
-    ws.used.resize(n);
-    double* image = ws.image.data();
-    std::uint8_t* used = ws.used.data();
-    rows.row(0, image);
     max_grad = 0.0;
     std::size_t defined = 0;
-    for (std::int32_t y = 0; y + 1 < h; ++y) {
-        rows.row(y + 1, image + static_cast<std::size_t>(y + 1) * sw);
+    for (std::int32_t y = y0; y < y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * sw;
         std::uint8_t* us = used + row;
         for (std::int32_t x = 0; x + 1 < w; ++x) {
@@ -54,11 +48,55 @@ std::size_t scale_and_mark(ScaledRows& rows, std::int32_t w, std::int32_t h, dou
             defined += def ? 1 : 0;
             max_grad = def && norm > max_grad ? norm : max_grad;
         }
-        us[w - 1] = 2;  // the last column has no 2x2 square
+        us[w - 1] = 2;
     }
+    return defined;
+}
+
+// The scaled image into ws.image and the marks (the last row: 2, no 2x2 square), in bands of
+// kRowsPerBand rows on up to `threads` threads: first every row of the image, then the marks,
+// which read two rows. The bands' counts and maxima combine exactly in any order. Returns the
+// number of defined pixels and their largest norm.
+std::size_t scale_and_mark(const ScaledRows& rows, std::int32_t w, std::int32_t h, double rho,
+                           int threads, Buffers& ws, double& max_grad) {
+    const std::size_t sw = static_cast<std::size_t>(w);
+    const std::size_t n = sw * static_cast<std::size_t>(h);
+    // Every element is written below, so a reused workspace needs no clearing pass.
+    ws.image.resize(n);
+    ws.used.resize(n);
+    double* image = ws.image.data();
+    std::uint8_t* used = ws.used.data();
+    const std::size_t bands = detail::band_count(static_cast<std::size_t>(h));
+    const std::size_t workers = detail::worker_count(threads, bands);
+    if (ws.row_caches.size() < workers) ws.row_caches.resize(workers);
+    for (std::size_t t = 0; t < workers; ++t) rows.prepare(ws.row_caches[t]);
+    auto band_rows = [&](std::size_t b, std::int32_t last) {
+        const std::size_t y0 = b * detail::kRowsPerBand;
+        return std::pair<std::int32_t, std::int32_t>(
+            static_cast<std::int32_t>(y0),
+            static_cast<std::int32_t>(std::min<std::size_t>(y0 + detail::kRowsPerBand, last)));
+    };
+    detail::parallel_for(threads, bands, [&](std::size_t b, std::size_t worker) {
+        const auto yy = band_rows(b, h);
+        for (std::int32_t y = yy.first; y < yy.second; ++y)
+            rows.row(y, image + static_cast<std::size_t>(y) * sw, ws.row_caches[worker]);
+    });
+    std::vector<std::size_t> defined(bands, 0);
+    std::vector<double> band_max(bands, 0.0);
+    detail::parallel_for(threads, bands, [&](std::size_t b, std::size_t) {
+        const auto yy = band_rows(b, h - 1);
+        if (yy.first < yy.second)
+            defined[b] = mark_rows(image, w, yy.first, yy.second, rho, used, band_max[b]);
+    });
     std::uint8_t* last = used + static_cast<std::size_t>(h - 1) * sw;
     for (std::size_t x = 0; x < sw; ++x) last[x] = 2;
-    return defined;
+    max_grad = 0.0;
+    std::size_t total = 0;
+    for (std::size_t b = 0; b < bands; ++b) {
+        total += defined[b];
+        max_grad = std::max(max_grad, band_max[b]);
+    }
+    return total;
 }
 
 // Bin of a defined pixel counted from the top (0 = the largest norms), of `bins` bins of equal
@@ -124,11 +162,11 @@ void order_by_counting(const Field& f, double max_grad, std::size_t bins, std::s
 
 }  // namespace
 
-void compute_gradient_and_order(ScaledRows& rows, std::int32_t w, std::int32_t h, double rho,
-                                int n_bins, Buffers& ws) {
+void compute_gradient_and_order(const ScaledRows& rows, std::int32_t w, std::int32_t h,
+                                double rho, int n_bins, int threads, Buffers& ws) {
     ws.order.clear();
     double max_grad = 0.0;
-    const std::size_t defined = scale_and_mark(rows, w, h, rho, ws, max_grad);
+    const std::size_t defined = scale_and_mark(rows, w, h, rho, threads, ws, max_grad);
     if (defined == 0) return;
     Field f;
     f.image = ws.image.data();

@@ -173,13 +173,20 @@ using UninitVector = std::vector<T, DefaultInitAllocator<T>>;
 
 namespace lsd {
 
+/// One thread's rows of the sub-sampling (ScaledRows): the input row being read, and the
+/// x-filtered input rows in a small direct-mapped cache.
+struct RowCache {
+    std::vector<double> src_row;          // one input row as gray doubles
+    std::vector<double> rows;             // x-filtered input rows, slots x out_w
+    std::vector<std::int64_t> tag;        // input row held by each slot, -1 = none
+    std::vector<const double*> tap_rows;  // the rows of one output row's taps
+};
+
 /// Everything the detector allocates in proportion to the image, kept for the next call: what an
 /// LsdWorkspace holds (ccm/lsd.hpp keeps the type opaque).
 struct Buffers {
-    // Input side: a few rows only (the scaled image is never stored whole).
-    std::vector<double> src_row;          // one input row as gray doubles
-    std::vector<double> row_cache;        // x-filtered input rows, cache_slots x out_w
-    std::vector<std::int64_t> cache_tag;  // input row held by each slot, -1 = none
+    // Input side: a few rows per thread (ScaledRows::Cursor).
+    std::vector<RowCache> row_caches;  // one per worker thread
     SamplingPlan plan_x, plan_y;
     std::vector<Image> gray_image;  // 0 or 1 image: to_gray result for colour input
     // Per scaled pixel, 9 bytes: the scaled image and the marks. The gradient, the level-line
@@ -246,38 +253,41 @@ struct Field {
 
 // --- lsd_sampling.cpp -----------------------------------------------------------------------
 
-/// The rows of the image LSD works on, produced one at a time in increasing order: the gray
-/// input itself (scale 1) or its Gaussian sub-sampling (paper §2.1, docs/lsd.md#sub-sampling),
-/// with only a few rows in memory.
+/// The rows of the image LSD works on: the gray input itself (scale 1) or its Gaussian
+/// sub-sampling (paper §2.1, docs/lsd.md#sub-sampling), with only a few rows in memory per
+/// thread. Each row depends on the input alone, so rows can be produced in any order and on any
+/// thread (one RowCache each), with the same bits.
 class ScaledRows {
 public:
     /// Checks the samples (a non-finite float is invalid_argument), converts colour to gray and
     /// prepares the filters for an out_w x out_h result. `image` must be valid (check_view).
     Status init(const ImageView& image, const LsdOptions& o, std::int32_t out_w, std::int32_t out_h,
                 Buffers& ws);
-    /// Row y of the result into out[0 .. out_w). Rows must be asked for in increasing order, and
-    /// `out` must not be a row buffer of this object.
-    void row(std::int32_t y, double* out);
+    /// Sizes a thread's cache for this image (empties it: its rows belong to an earlier image).
+    void prepare(RowCache& cache) const;
+    /// Row y of the result into out[0 .. out_w), through `cache` (prepared). Increasing y reuse
+    /// the cache best.
+    void row(std::int32_t y, double* out, RowCache& cache) const;
 
 private:
     void input_row(std::int32_t y, double* out) const;
-    const double* filtered_row(std::int64_t y);
+    const double* filtered_row(std::int64_t y, RowCache& cache) const;
 
     ImageView src_;  // gray (channel 0 is read)
-    Buffers* ws_ = nullptr;
+    const Buffers* ws_ = nullptr;
     bool resample_ = false;
     std::int32_t out_w_ = 0;
     std::int64_t slots_ = 0;
-    std::vector<const double*> tap_rows_;
 };
 
 // --- lsd_gradient.cpp -----------------------------------------------------------------------
 
 /// 2x2 gradient, level-line angles with threshold rho (paper §2.2–2.3) and the pseudo-ordering
 /// by gradient norm in n_bins bins (§2.5; x-major order inside a bin, bins from the largest).
-/// Fills ws.image (the scaled image), ws.used (0 or 2) and ws.order.
-void compute_gradient_and_order(ScaledRows& rows, std::int32_t w, std::int32_t h, double rho,
-                                int n_bins, Buffers& ws);
+/// Fills ws.image (the scaled image), ws.used (0 or 2) and ws.order. The scaled rows and the
+/// marks are computed in bands of rows on up to `threads` threads (same bits for any count).
+void compute_gradient_and_order(const ScaledRows& rows, std::int32_t w, std::int32_t h,
+                                double rho, int n_bins, int threads, Buffers& ws);
 
 // --- lsd_region.cpp -------------------------------------------------------------------------
 

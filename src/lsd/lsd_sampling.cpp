@@ -5,10 +5,10 @@
 // Speed and memory: the kernel of each output sample depends only on its position, so the
 // weights and the mirrored source indices of every output column and row are computed once
 // (2 * (w' + h') kernels instead of one per output pixel). The scaled image is produced row by
-// row for the gradient, which needs two rows at a time: horizontally filtered input rows sit
-// in a small direct-mapped cache (more slots than taps, so one output row's taps never evict
-// each other and each input row is filtered once), and the vertical pass runs along whole
-// rows. The sums are taken in the same order as a per-pixel evaluation would (taps in
+// row, in bands of rows (one thread each): horizontally filtered input rows sit in a small
+// direct-mapped cache per thread (more slots than taps, so one output row's taps never evict
+// each other and each input row is filtered once per band), and the vertical pass runs along
+// whole rows. The sums are taken in the same order as a per-pixel evaluation would (taps in
 // increasing order, starting from 0), so the result does not depend on this organisation.
 //
 // SPDX-License-Identifier: MIT
@@ -148,7 +148,6 @@ Status ScaledRows::init(const ImageView& image, const LsdOptions& o, std::int32_
         if (!st.ok()) return st;
         src_ = ws.gray_image[0].view();
     }
-    ws.src_row.resize(static_cast<std::size_t>(image.width));
     if (!resample_) return Status::success();
 
     const double sigma = o.scale < 1.0 ? o.sigma_scale / o.scale : o.sigma_scale;
@@ -156,10 +155,15 @@ Status ScaledRows::init(const ImageView& image, const LsdOptions& o, std::int32_
     make_plan(image.height, out_h, o.scale, sigma, ws.plan_y);
     slots_ = 4;
     while (slots_ < ws.plan_y.taps + 2) slots_ *= 2;
-    ws.row_cache.resize(static_cast<std::size_t>(slots_) * static_cast<std::size_t>(out_w));
-    ws.cache_tag.assign(static_cast<std::size_t>(slots_), -1);
-    tap_rows_.assign(static_cast<std::size_t>(ws.plan_y.taps), nullptr);
     return Status::success();
+}
+
+void ScaledRows::prepare(RowCache& cache) const {
+    cache.src_row.resize(static_cast<std::size_t>(src_.width));
+    if (!resample_) return;
+    cache.rows.resize(static_cast<std::size_t>(slots_) * static_cast<std::size_t>(out_w_));
+    cache.tag.assign(static_cast<std::size_t>(slots_), -1);
+    cache.tap_rows.assign(static_cast<std::size_t>(ws_->plan_y.taps), nullptr);
 }
 
 void ScaledRows::input_row(std::int32_t y, double* out) const {
@@ -178,12 +182,12 @@ void ScaledRows::input_row(std::int32_t y, double* out) const {
     }
 }
 
-const double* ScaledRows::filtered_row(std::int64_t y) {
+const double* ScaledRows::filtered_row(std::int64_t y, RowCache& cache) const {
     const std::size_t slot = static_cast<std::size_t>(y & (slots_ - 1));
-    double* dst = ws_->row_cache.data() + slot * static_cast<std::size_t>(out_w_);
-    if (ws_->cache_tag[slot] == y) return dst;
-    ws_->cache_tag[slot] = y;
-    double* src = ws_->src_row.data();
+    double* dst = cache.rows.data() + slot * static_cast<std::size_t>(out_w_);
+    if (cache.tag[slot] == y) return dst;
+    cache.tag[slot] = y;
+    double* src = cache.src_row.data();
     input_row(static_cast<std::int32_t>(y), src);
     if (ws_->plan_x.taps == 7)
         filter_row<7>(src, ws_->plan_x, out_w_, dst);
@@ -192,7 +196,7 @@ const double* ScaledRows::filtered_row(std::int64_t y) {
     return dst;
 }
 
-void ScaledRows::row(std::int32_t y, double* out) {
+void ScaledRows::row(std::int32_t y, double* out, RowCache& cache) const {
     if (!resample_) {
         input_row(y, out);
         return;
@@ -202,8 +206,8 @@ void ScaledRows::row(std::int32_t y, double* out) {
     const double* wgt = ws_->plan_y.weight.data() + static_cast<std::size_t>(y) * ty;
     // Make sure every tap's row is in the cache first (distinct rows of one window never share
     // a slot), then sum.
-    const double** taps = tap_rows_.data();
-    for (int i = 0; i < ty; ++i) taps[i] = filtered_row(idx[i]);
+    const double** taps = cache.tap_rows.data();
+    for (int i = 0; i < ty; ++i) taps[i] = filtered_row(idx[i], cache);
     if (ty == 7)
         vertical_taps<7>(taps, wgt, ty, out_w_, out);
     else

@@ -35,19 +35,21 @@ Status fit_mesh_colors(const PolygonMesh& mesh, const ImageView& image, const Im
     cov.limits = options.limits;
     Status st = compute_coverage(mesh, image.width, image.height, cov, coverage);
     if (!st) return stage_error("coverage", st);
+    FitOptions fit_options = options.fit;
+    fit_options.threads = options.threads;
     const bool colour = image.channels >= 3;
     if (colour) {
         // The colour fit and the gray one share the coverage: one call, one pass over the
         // pixels and one normal matrix for both (same results as two fit_colors calls).
         const ImageView images[2] = {image, gray_view};
         ColorFit fits[2];
-        st = fit_colors(coverage, images, 2, options.fit, fits);
+        st = fit_colors(coverage, images, 2, fit_options, fits);
         if (!st) return stage_error("colors", st);
         fit = std::move(fits[0]);
         nrms_rgb = fit.nrms;
         nrms = fits[1].nrms;
     } else {
-        st = fit_colors(coverage, gray_view, options.fit, fit);
+        st = fit_colors(coverage, gray_view, fit_options, fit);
         if (!st) return stage_error("colors", st);
         nrms = fit.nrms;
     }
@@ -198,6 +200,7 @@ Status run_pipeline(const ImageView& image, const PipelineOptions& options, Pipe
     Clock::time_point t0 = Clock::now();
     LsdOptions lsd = options.lsd;
     lsd.limits = options.limits;
+    lsd.threads = options.threads;
     st = detect_segments(gray_view, lsd, result.segments);
     if (!st) return stage_error("lsd", st);
     result.time_ms.lsd = ms_since(t0);

@@ -11,6 +11,8 @@
 
 #include "ccm/render.hpp"
 
+#include "ccm/detail/parallel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -39,20 +41,28 @@ Status check_colors(std::size_t faces, const std::vector<double>& colors, std::i
     return Status::success();
 }
 
-// Each pixel: Σ area × colour over the faces covering it, rounded (the box filter).
+// Each pixel: Σ area × colour over the faces covering it, rounded (the box filter). Pixels are
+// independent, so bands of rows run on `threads` threads with the same bytes.
 Status fill_from_coverage(const Coverage& cov, const std::vector<double>& colors, std::int32_t channels,
-                          const Limits& limits, Image& out) {
+                          const Limits& limits, int threads, Image& out) {
+    if (threads < 1) return bad("render: threads must be >= 1");
     Status st = out.resize(cov.width, cov.height, channels, SampleType::u8, limits);
     if (!st) return st;
     std::uint8_t* px = out.u8_data();
-    for (std::size_t p = 0; p < cov.pixel_count(); ++p) {
-        const PixelCoverage pc = cov.at(p);
-        for (std::int32_t c = 0; c < channels; ++c) {
-            double v = 0;
-            for (std::uint32_t k = 0; k < pc.count; ++k) v += pc.areas[k] * colors[pc.faces[k] * channels + c];
-            px[p * channels + c] = to_byte(v);
+    const std::size_t w = static_cast<std::size_t>(cov.width);
+    const std::size_t h = static_cast<std::size_t>(cov.height);
+    detail::parallel_for(threads, detail::band_count(h), [&](std::size_t band, std::size_t) {
+        const std::size_t y0 = band * detail::kRowsPerBand;
+        const std::size_t y1 = std::min(h, y0 + detail::kRowsPerBand);
+        for (std::size_t p = y0 * w; p < y1 * w; ++p) {
+            const PixelCoverage pc = cov.at(p);
+            for (std::int32_t c = 0; c < channels; ++c) {
+                double v = 0;
+                for (std::uint32_t k = 0; k < pc.count; ++k) v += pc.areas[k] * colors[pc.faces[k] * channels + c];
+                px[p * channels + c] = to_byte(v);
+            }
         }
-    }
+    });
     return Status::success();
 }
 
@@ -85,6 +95,7 @@ Status render_mesh(const PolygonMesh& mesh, std::int32_t width, std::int32_t hei
         return bad("render: sizes must be positive (mesh " + std::to_string(width) + "x" +
                    std::to_string(height) + ", output " + std::to_string(out_width) + "x" +
                    std::to_string(out_height) + ")");
+    if (options.threads < 1) return bad("render: threads must be >= 1");
     Status st = check_colors(mesh.faces.size(), colors, channels, "render");
     if (!st) return st;
     PolygonMesh scaled;
@@ -100,11 +111,11 @@ Status render_mesh(const PolygonMesh& mesh, std::int32_t width, std::int32_t hei
     st = compute_coverage(scaled, out_width, out_height, copt, cov);
     if (!st) return st;
     scaled = PolygonMesh{};  // released before the image is allocated
-    return fill_from_coverage(cov, colors, channels, copt.limits, out);
+    return fill_from_coverage(cov, colors, channels, copt.limits, options.threads, out);
 }
 
 Status render_coverage(const Coverage& coverage, const std::vector<double>& colors, std::int32_t channels,
-                       Image& out) {
+                       Image& out, int threads) {
     out = Image{};
     if (coverage.width <= 0 || coverage.height <= 0 || coverage.pixel_face.size() != coverage.pixel_count())
         return bad("render: the coverage is empty or inconsistent");
@@ -113,7 +124,7 @@ Status render_coverage(const Coverage& coverage, const std::vector<double>& colo
     Limits any;
     any.max_pixels = std::int64_t{1} << 40;
     any.max_dimension = 1 << 30;
-    return fill_from_coverage(coverage, colors, channels, any, out);
+    return fill_from_coverage(coverage, colors, channels, any, threads, out);
 }
 
 Status render_svg(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,

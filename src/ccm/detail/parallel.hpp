@@ -1,0 +1,61 @@
+// ccm/detail/parallel.hpp — fork-join over numbered work items, for the stages' `threads`
+// options (docs/threads.md). Like fp_contract_off.hpp it serves ccm's own .cpp files only and is
+// not installed.
+//
+// Determinism: the items are fixed by the caller, never by the thread count (e.g. bands of a
+// fixed number of rows), each item writes only its own outputs, and whatever is combined across
+// items is combined by the caller afterwards in item order. Which thread runs an item then
+// cannot change a bit of the result, for any number of threads.
+//
+// No global state: threads are started per call and joined before it returns (a stage runs
+// for milliseconds, starting a thread costs microseconds). Works with -fno-exceptions: nothing
+// here throws (if the system cannot start a thread, std::thread terminates the program, as
+// any other failed allocation would there).
+//
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <thread>
+#include <vector>
+
+namespace ccm::detail {
+
+/// Rows per band when a stage splits an image into row bands: fixed, so that the bands (and any
+/// per-band partial result) are the same for every thread count.
+inline constexpr std::size_t kRowsPerBand = 32;
+
+/// Number of bands of kRowsPerBand rows covering `rows` rows.
+inline std::size_t band_count(std::size_t rows) { return (rows + kRowsPerBand - 1) / kRowsPerBand; }
+
+/// Number of threads parallel_for(threads, count, ...) runs on.
+inline std::size_t worker_count(int threads, std::size_t count) {
+    return std::min<std::size_t>(threads > 1 ? static_cast<std::size_t>(threads) : 1, count);
+}
+
+/// Calls fn(i, worker) once for every item i in [0, count), on worker_count(threads, count)
+/// threads numbered 0 .. worker_count - 1 (worker 0 is the calling thread; threads <= 1 runs
+/// everything on it, in order), so that fn can use per-worker scratch memory. Items are handed
+/// out in increasing order by a shared counter. fn must be safe to call concurrently for
+/// different items and workers.
+template <typename Fn>
+void parallel_for(int threads, std::size_t count, const Fn& fn) {
+    const std::size_t workers = worker_count(threads, count);
+    if (workers <= 1) {
+        for (std::size_t i = 0; i < count; ++i) fn(i, std::size_t{0});
+        return;
+    }
+    std::atomic<std::size_t> next{0};
+    auto work = [&](std::size_t worker) {
+        for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1)) fn(i, worker);
+    };
+    std::vector<std::thread> pool;
+    pool.reserve(workers - 1);
+    for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work, t);
+    work(0);
+    for (std::thread& t : pool) t.join();
+}
+
+}  // namespace ccm::detail

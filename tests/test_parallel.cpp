@@ -1,0 +1,163 @@
+// tests/test_parallel.cpp — the `threads` options (docs/threads.md): LSD, the colour fit, the
+// render and the whole pipeline give the same bits with 1, 2, 3 and 7 threads, on the bundled
+// photo and on seeded random images (gray and colour, sizes that do not divide into the bands),
+// and a thread count below 1 is refused. CI also runs these in the ThreadSanitizer build
+// (.ci/fuzz, tag [threads]), which reports any data race the comparisons would miss.
+// SPDX-License-Identifier: MIT
+#include "catch2/catch.hpp"
+
+#include "ccm/io.hpp"
+#include "ccm/pipeline.hpp"
+#include "ccm/render.hpp"
+#include "support/rng.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr int kThreadCounts[] = {1, 2, 3, 7};
+
+template <typename T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Random rectangles and discs of random gray levels (or colours) with noise: edges LSD finds,
+// and sizes that are not multiples of the row bands.
+ccm::Image random_picture(ccm::testing::SplitMix64& rng, int w, int h, int channels) {
+    ccm::Image img;
+    REQUIRE(img.resize(w, h, channels, ccm::SampleType::u8).ok());
+    std::vector<double> value(static_cast<std::size_t>(w) * h * channels, 128.0);
+    for (int shape = 0; shape < 12; ++shape) {
+        const double cx = rng.uniform(0, w), cy = rng.uniform(0, h), r = rng.uniform(4, w / 3.0);
+        const bool disc = rng.uniform() < 0.5;
+        double colour[3];
+        for (double& c : colour) c = rng.uniform(0, 255);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const double dx = x - cx, dy = y - cy;
+                const bool inside = disc ? dx * dx + dy * dy < r * r : std::fabs(dx) < r && std::fabs(dy) < r / 2;
+                if (!inside) continue;
+                for (int c = 0; c < channels; ++c) value[(static_cast<std::size_t>(y) * w + x) * channels + c] = colour[c];
+            }
+    }
+    for (std::size_t i = 0; i < value.size(); ++i)
+        img.u8_data()[i] = static_cast<std::uint8_t>(std::clamp(value[i] + rng.uniform(-12, 12), 0.0, 255.0));
+    return img;
+}
+
+std::vector<ccm::Image> test_images() {
+    std::vector<ccm::Image> images;
+    ccm::Image camera;
+    REQUIRE(ccm::load_image(std::string(CCM_SOURCE_DIR) + "/examples/data/camera.png", camera).ok());
+    images.push_back(std::move(camera));
+    ccm::testing::SplitMix64 rng{20261221};
+    images.push_back(random_picture(rng, 157, 101, 1));
+    images.push_back(random_picture(rng, 90, 211, 3));
+    images.push_back(random_picture(rng, 33, 40, 1));
+    return images;
+}
+
+bool same_segments(const std::vector<ccm::Segment>& a, const std::vector<ccm::Segment>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (!same_bits(a[i].a.x, b[i].a.x) || !same_bits(a[i].a.y, b[i].a.y) || !same_bits(a[i].b.x, b[i].b.x) ||
+            !same_bits(a[i].b.y, b[i].b.y) || !same_bits(a[i].width, b[i].width) || !same_bits(a[i].p, b[i].p) ||
+            !same_bits(a[i].log_nfa, b[i].log_nfa))
+            return false;
+    return true;
+}
+
+}  // namespace
+
+TEST_CASE("parallel: LSD gives the same segments and regions for 1, 2, 3 and 7 threads", "[threads][lsd]") {
+    for (const ccm::Image& image : test_images()) {
+        ccm::LsdOptions options;
+        std::vector<ccm::Segment> first;
+        ccm::LsdRegionImage first_region;
+        ccm::LsdWorkspace workspace;  // reused across thread counts: stale caches must not leak
+        for (int threads : kThreadCounts) {
+            options.threads = threads;
+            std::vector<ccm::Segment> segments;
+            ccm::LsdRegionImage region;
+            REQUIRE(ccm::detect_segments(image.view(), options, segments, workspace, &region).ok());
+            if (threads == 1) {
+                first = segments;
+                first_region = region;
+                continue;
+            }
+            CHECK(same_segments(segments, first));
+            CHECK(region.labels == first_region.labels);
+        }
+        CHECK(!first.empty());
+    }
+}
+
+TEST_CASE("parallel: the pipeline, its colour fit and its render are the same for 1, 2, 3 and 7 threads",
+          "[threads][pipeline]") {
+    for (const ccm::Image& image : test_images()) {
+        ccm::PipelineOptions options;
+        options.validate = true;
+        ccm::PipelineResult first;
+        ccm::Image first_render;
+        for (int threads : kThreadCounts) {
+            options.threads = threads;
+            ccm::PipelineResult r;
+            REQUIRE(ccm::run_pipeline(image.view(), options, r).ok());
+            ccm::Image render;
+            REQUIRE(ccm::render_coverage(r.coverage, r.fit.colors, r.fit.channels, render, threads).ok());
+            ccm::RenderOptions ropt;
+            ropt.threads = threads;
+            ccm::Image rescaled;
+            REQUIRE(ccm::render_mesh(r.polygons, r.width, r.height, r.fit.colors, r.fit.channels, r.width * 2 + 1,
+                                     r.height + 3, ropt, rescaled)
+                        .ok());
+            render.bytes.insert(render.bytes.end(), rescaled.bytes.begin(), rescaled.bytes.end());
+            if (threads == 1) {
+                first = std::move(r);
+                first_render = std::move(render);
+                continue;
+            }
+            CHECK(same_segments(r.segments, first.segments));
+            CHECK(r.polygons.faces == first.polygons.faces);
+            CHECK(same_bits(r.polygons.vertices, first.polygons.vertices));
+            CHECK(same_bits(r.fit.colors, first.fit.colors));
+            CHECK(same_bits(r.fit.mean_colors, first.fit.mean_colors));
+            CHECK(same_bits(r.fit.re, first.fit.re));
+            CHECK(same_bits(r.fit.re_mean, first.fit.re_mean));
+            CHECK(same_bits(r.nrms, first.nrms));
+            CHECK(same_bits(r.nrms_rgb, first.nrms_rgb));
+            CHECK(r.fit.iterations == first.fit.iterations);
+            CHECK(same_bits(r.fit.relative_residual, first.fit.relative_residual));
+            CHECK(same_bits(render.bytes, first_render.bytes));
+        }
+        CHECK(first.fit.re > 0);
+    }
+}
+
+TEST_CASE("parallel: a thread count below 1 is refused", "[threads]") {
+    ccm::testing::SplitMix64 rng{5};
+    const ccm::Image image = random_picture(rng, 40, 30, 1);
+    ccm::LsdOptions lsd;
+    lsd.threads = 0;
+    std::vector<ccm::Segment> segments;
+    CHECK(ccm::detect_segments(image.view(), lsd, segments).code == ccm::StatusCode::invalid_argument);
+    ccm::PipelineOptions options;
+    options.threads = -3;
+    ccm::PipelineResult r;
+    CHECK(ccm::run_pipeline(image.view(), options, r).code == ccm::StatusCode::invalid_argument);
+    options.threads = 1;
+    REQUIRE(ccm::run_pipeline(image.view(), options, r).ok());
+    ccm::FitOptions fit;
+    fit.threads = 0;
+    ccm::ColorFit out;
+    CHECK(ccm::fit_colors(r.coverage, image.view(), fit, out).code == ccm::StatusCode::invalid_argument);
+    ccm::Image render;
+    CHECK(ccm::render_coverage(r.coverage, r.fit.colors, r.fit.channels, render, 0).code ==
+          ccm::StatusCode::invalid_argument);
+}
