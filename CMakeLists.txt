@@ -58,15 +58,16 @@ target_include_directories(ccm
 target_compile_options(ccm PRIVATE ${CCM_WARNINGS}
   $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
 set_target_properties(ccm PROPERTIES CXX_EXTENSIONS OFF)
+# The stages' `threads` options start std::thread workers (docs/threads.md).
+find_package(Threads REQUIRED)
+target_link_libraries(ccm PUBLIC Threads::Threads)
 
 if(CCM_BUILD_CLI)
   file(GLOB CCM_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp")
   add_executable(ccm_cli ${CCM_CLI_SOURCES})
   set_target_properties(ccm_cli PROPERTIES OUTPUT_NAME ccm CXX_EXTENSIONS OFF)
   target_link_libraries(ccm_cli PRIVATE ccm)
-  # `ccm run DIR --jobs N` runs images on std::thread workers.
-  find_package(Threads REQUIRED)
-  target_link_libraries(ccm_cli PRIVATE Threads::Threads)
+  # `ccm run DIR --jobs N` runs images on std::thread workers (Threads::Threads comes with ccm).
   target_compile_options(ccm_cli PRIVATE ${CCM_WARNINGS})
 endif()
 
@@ -91,6 +92,7 @@ if(CCM_INSTALL)
           PATTERN detail EXCLUDE)  # detail/: for ccm's own .cpp files only
   install(EXPORT ccmTargets NAMESPACE ccm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ccm)
   file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/ccmConfig.cmake"
+       "include(CMakeFindDependencyMacro)\nfind_dependency(Threads)\n"
        "include(\"\${CMAKE_CURRENT_LIST_DIR}/ccmTargets.cmake\")\n")
   write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/ccmConfigVersion.cmake"
     VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
@@ -101,6 +103,9 @@ if(CCM_INSTALL)
   # relative to the .pc file. The library is static C++, so a C program also needs the C++
   # runtime: the C++ compiler's implicit libraries, less those every C link has anyway.
   set(_ccm_pc_libs "")
+  if(CMAKE_THREAD_LIBS_INIT)
+    string(APPEND _ccm_pc_libs " ${CMAKE_THREAD_LIBS_INIT}")
+  endif()
   set(_ccm_runtime ${CMAKE_CXX_IMPLICIT_LINK_LIBRARIES})
   list(REMOVE_DUPLICATES _ccm_runtime)
   list(REMOVE_ITEM _ccm_runtime c gcc gcc_s gcc_eh)
