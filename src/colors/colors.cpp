@@ -255,12 +255,64 @@ double solve_normal_equations(const NormalMatrix& m, const std::vector<double>& 
     return solve_pcg(m, b, max_it - jacobi_steps, tol, apply_symmetric_gauss_seidel, x, iterations);
 }
 
+// The four sums (a0, b0, a1, b1) of errors_of_pair for row y; `row` holds w * set.total doubles.
+template <int N0, int N1>
+void row_errors(const Coverage& cov, const ChannelSet& set, std::size_t y, std::size_t f0,
+                std::size_t f1, const double* colors_a, const double* colors_b, double* row,
+                double* sums) {
+    const std::size_t w = static_cast<std::size_t>(cov.width);
+    const std::size_t nk = static_cast<std::size_t>(set.total);
+    set.load_row(static_cast<std::int32_t>(y), row);
+    const std::uint32_t* faces = cov.pixel_face.data() + y * w;
+    double a0 = 0, b0 = 0, a1 = 0, b1 = 0;
+    for (std::size_t x = 0; x < w; ++x) {
+        const double* px = row + x * nk;
+        if ((faces[x] & Coverage::kMixed) == 0) {
+            // Most pixels lie inside one face: its colour is the reconstruction (the general
+            // loop below gives the same bits, 1.0 · c, only slower).
+            const std::size_t i = static_cast<std::size_t>(faces[x]) * nk;
+            for (std::size_t c = f0; c < f0 + N0; ++c) {
+                const double da = px[c] - (colors_a ? colors_a[i + c] : 0.0);
+                const double db = px[c] - (colors_b ? colors_b[i + c] : 0.0);
+                a0 += da * da;
+                b0 += db * db;
+            }
+            for (std::size_t c = f1; c < f1 + N1; ++c) {
+                const double da = px[c] - (colors_a ? colors_a[i + c] : 0.0);
+                const double db = px[c] - (colors_b ? colors_b[i + c] : 0.0);
+                a1 += da * da;
+                b1 += db * db;
+            }
+            continue;
+        }
+        const PixelCoverage pc = cov.at(y * w + x);
+        auto mixed = [&](std::size_t c, double& sa, double& sb) {
+            double va = 0, vb = 0;
+            for (std::uint32_t k = 0; k < pc.count; ++k) {
+                const std::size_t i = static_cast<std::size_t>(pc.faces[k]) * nk + c;
+                if (colors_a) va += pc.areas[k] * colors_a[i];
+                if (colors_b) vb += pc.areas[k] * colors_b[i];
+            }
+            const double da = px[c] - va, db = px[c] - vb;
+            sa += da * da;
+            sb += db * db;
+        };
+        for (std::size_t c = f0; c < f0 + N0; ++c) mixed(c, a0, b0);
+        for (std::size_t c = f1; c < f1 + N1; ++c) mixed(c, a1, b1);
+    }
+    sums[0] = a0;
+    sums[1] = b0;
+    sums[2] = a1;
+    sums[3] = b1;
+}
+
 // RE of up to two colour sets (face-major, set.total values per face; either may be null) for
 // images i0 (N0 channels) and, when N1 > 0, i1 (N1 channels) of the set, in one pass over the
 // pixels: re_a[i], re_b[i] for image i. Each image's sum takes the same terms in the same order
 // as a pass over that image alone (same bits); the channel counts are template parameters so
 // that the per-image sums stay in registers. Row sums first, then the total, to keep the
-// rounding error of the sum small.
+// rounding error of the sum small. The rows run in bands on up to `threads` threads; their
+// sums are added in row order, so the bits do not depend on the thread count (docs/threads.md).
 template <int N0, int N1>
 void errors_of_pair(const Coverage& cov, const ChannelSet& set, std::size_t i0, std::size_t i1,
                     const double* colors_a, const double* colors_b, int threads, double* re_a,
@@ -270,58 +322,15 @@ void errors_of_pair(const Coverage& cov, const ChannelSet& set, std::size_t i0, 
     const std::size_t nk = static_cast<std::size_t>(set.total);
     const std::size_t f0 = static_cast<std::size_t>(set.first[i0]);
     const std::size_t f1 = N1 > 0 ? static_cast<std::size_t>(set.first[i1]) : 0;
-    // Per row: its four sums (a0, b0, a1, b1), each row on any thread; summed in row order below.
+    // Per row: its four sums, each row on any thread; summed in row order below.
     std::vector<double> row_sums(4 * h);
     std::vector<std::vector<double>> rows(detail::worker_count(threads, detail::band_count(h)));
     detail::parallel_for(threads, detail::band_count(h), [&](std::size_t band, std::size_t worker) {
         std::vector<double>& row = rows[worker];
         row.resize(w * nk);
         const std::size_t y_end = std::min(h, (band + 1) * detail::kRowsPerBand);
-        for (std::size_t y = band * detail::kRowsPerBand; y < y_end; ++y) {
-            set.load_row(static_cast<std::int32_t>(y), row.data());
-            const std::uint32_t* faces = cov.pixel_face.data() + y * w;
-            double a0 = 0, b0 = 0, a1 = 0, b1 = 0;
-            for (std::size_t x = 0; x < w; ++x) {
-                const double* px = &row[x * nk];
-                if ((faces[x] & Coverage::kMixed) == 0) {
-                    // Most pixels lie inside one face: its colour is the reconstruction (the general
-                    // loop below gives the same bits, 1.0 · c, only slower).
-                    const std::size_t i = static_cast<std::size_t>(faces[x]) * nk;
-                    for (std::size_t c = f0; c < f0 + N0; ++c) {
-                        const double da = px[c] - (colors_a ? colors_a[i + c] : 0.0);
-                        const double db = px[c] - (colors_b ? colors_b[i + c] : 0.0);
-                        a0 += da * da;
-                        b0 += db * db;
-                    }
-                    for (std::size_t c = f1; c < f1 + N1; ++c) {
-                        const double da = px[c] - (colors_a ? colors_a[i + c] : 0.0);
-                        const double db = px[c] - (colors_b ? colors_b[i + c] : 0.0);
-                        a1 += da * da;
-                        b1 += db * db;
-                    }
-                    continue;
-                }
-                const PixelCoverage pc = cov.at(y * w + x);
-                auto mixed = [&](std::size_t c, double& sa, double& sb) {
-                    double va = 0, vb = 0;
-                    for (std::uint32_t k = 0; k < pc.count; ++k) {
-                        const std::size_t i = static_cast<std::size_t>(pc.faces[k]) * nk + c;
-                        if (colors_a) va += pc.areas[k] * colors_a[i];
-                        if (colors_b) vb += pc.areas[k] * colors_b[i];
-                    }
-                    const double da = px[c] - va, db = px[c] - vb;
-                    sa += da * da;
-                    sb += db * db;
-                };
-                for (std::size_t c = f0; c < f0 + N0; ++c) mixed(c, a0, b0);
-                for (std::size_t c = f1; c < f1 + N1; ++c) mixed(c, a1, b1);
-            }
-            double* sums = &row_sums[4 * y];
-            sums[0] = a0;
-            sums[1] = b0;
-            sums[2] = a1;
-            sums[3] = b1;
-        }
+        for (std::size_t y = band * detail::kRowsPerBand; y < y_end; ++y)
+            row_errors<N0, N1>(cov, set, y, f0, f1, colors_a, colors_b, row.data(), &row_sums[4 * y]);
     });
     double tot_a0 = 0, tot_b0 = 0, tot_a1 = 0, tot_b1 = 0;
     for (std::size_t y = 0; y < h; ++y) {
