@@ -55,6 +55,7 @@ ccm_options default_options() {
     o.max_pixels = p.limits.max_pixels;
     o.max_dimension = p.limits.max_dimension;
     o.max_segments = p.limits.max_segments;
+    o.threads = p.threads;
     return o;
 }
 
@@ -76,6 +77,7 @@ Status to_pipeline_options(const ccm_options* options, PipelineOptions& out) {
     }
     if (!is_flag(o.perturb) || !is_flag(o.fit_colors) || !is_flag(o.validate))
         return invalid("options: perturb, fit_colors and validate must be 0 or 1");
+    if (o.threads < 1) return invalid("options: threads must be >= 1");
     if (o.max_pixels <= 0 || o.max_dimension <= 0 || o.max_segments <= 0)
         return invalid("options: max_pixels, max_dimension and max_segments must be > 0");
     if (!fits_size_t(o.max_steiner_points) || !fits_size_t(o.target_faces))
@@ -106,6 +108,7 @@ Status to_pipeline_options(const ccm_options* options, PipelineOptions& out) {
     out.limits.max_pixels = o.max_pixels;
     out.limits.max_dimension = o.max_dimension;
     out.limits.max_segments = o.max_segments;
+    out.threads = o.threads;
     return Status::success();
 }
 

@@ -140,6 +140,9 @@ typedef struct ccm_options {
     int64_t max_pixels;    /* 2^28  width * height */
     int32_t max_dimension; /* 2^17  width and height each */
     int64_t max_segments;  /* 2^21 */
+
+    /* Added later: a program built with an older ccm.h (a smaller struct_size) keeps the default */
+    int32_t threads; /* 1  threads of the data-parallel steps, >= 1; same result for any count */
 } ccm_options;
 
 /* Fills `options` with the defaults. Pass sizeof(ccm_options) as `struct_size` (the size your
