@@ -28,6 +28,9 @@ struct LsdOptions {
     /// tensor (Di Zenzo 1986) instead of the gray image's, so that edges between colours of
     /// equal luminance are found (docs/lsd.md#colour-edges). Off: LSD 1.6's gray detector.
     bool color_gradient = false;
+    /// Threads for the data-parallel steps (the sub-sampling and the gradient field), >= 1. The
+    /// output is the same, bit for bit, for every count (docs/threads.md).
+    int threads = 1;
     /// Bounds on the input and on the scaled image (a huge `scale` is refused, not allocated).
     Limits limits{};
 };
@@ -51,9 +54,15 @@ struct LsdRegionImage {
     std::vector<std::int32_t> labels;
 };
 
+namespace lsd {
+struct Buffers;          ///< implementation detail: the scratch buffers (src/lsd/)
+struct WorkspaceAccess;  ///< implementation detail: how src/lsd/ reaches them
+}  // namespace lsd
+
 /// Scratch memory of the detector, kept between calls so that detecting segments in many images
-/// (or video frames) allocates only when an image is larger than any before. Not thread-safe:
-/// use one workspace per thread. Movable, not copyable.
+/// (or video frames) allocates only when an image is larger than any before. Opaque: its buffers
+/// are an implementation detail. Not thread-safe: use one workspace per thread. Movable, not
+/// copyable.
 class LsdWorkspace {
 public:
     LsdWorkspace();
@@ -69,11 +78,9 @@ public:
     /// Releases all scratch memory.
     void clear();
 
-    struct Buffers;  ///< implementation detail (src/lsd/lsd_internal.hpp)
-    Buffers& buffers() { return *buffers_; }
-
 private:
-    std::unique_ptr<Buffers> buffers_;
+    friend struct lsd::WorkspaceAccess;
+    std::unique_ptr<lsd::Buffers> buffers_;
 };
 
 /// Detects line segments in `image` with LSD 1.6's algorithm and parameters, replacing the
@@ -89,8 +96,9 @@ private:
 /// Errors (segments left empty unless stated): invalid_argument for an empty or malformed view,
 /// a NaN or infinite float sample, or an option outside LSD's domain (scale <= 0, sigma_scale <= 0,
 /// quant < 0, angle_tolerance_deg outside (0, 180), density_threshold outside [0, 1],
-/// n_bins <= 0, any non-finite option); limit_exceeded when the input, the scaled image or the
-/// Gaussian kernel (tiny scale or huge sigma_scale) is larger than options.limits allow;
+/// n_bins <= 0, threads < 1, any non-finite option); limit_exceeded when the input, the scaled
+/// image or the Gaussian kernel (tiny scale or huge sigma_scale) is larger than options.limits
+/// allow;
 /// budget_exhausted when more than limits.max_segments segments are found (the first
 /// max_segments are kept). Images too small to hold a segment (fewer than 2 scaled pixels in
 /// either direction, or constant) give an empty result and ok.
@@ -98,7 +106,8 @@ Status detect_segments(const ImageView& image, const LsdOptions& options,
                        std::vector<Segment>& segments);
 
 /// The same, with reusable scratch memory and, when `region` is not null, the region image
-/// (resized to the scaled image; all zeros on error).
+/// (the scaled image's size; empty on error, except budget_exhausted, where it labels the
+/// segments kept).
 Status detect_segments(const ImageView& image, const LsdOptions& options,
                        std::vector<Segment>& segments, LsdWorkspace& workspace,
                        LsdRegionImage* region = nullptr);

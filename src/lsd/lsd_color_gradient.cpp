@@ -44,12 +44,13 @@ Status ColorScaledRows::init(const ImageView& image, const LsdOptions& o, std::i
         }
         st = rows_[k].init(ch.view(), o, out_w, out_h, buffers_[k]);
         if (!st.ok()) return st;
+        rows_[k].prepare(caches_[k]);
     }
     return Status::success();
 }
 
 void ColorScaledRows::row(std::int32_t y, double* const out[3]) {
-    for (int k = 0; k < 3; ++k) rows_[k].row(y, out[k]);
+    for (int k = 0; k < 3; ++k) rows_[k].row(y, out[k], caches_[k]);
 }
 
 namespace {
@@ -95,16 +96,16 @@ double color_gradient_at(const double gx[3], const double gy[3], Dir& dir) {
 }  // namespace
 
 void compute_color_gradient_and_order(ColorScaledRows& rows, std::int32_t w, std::int32_t h,
-                                      double rho, int n_bins, LsdWorkspace::Buffers& ws) {
+                                      double rho, int n_bins, Buffers& ws) {
     const std::size_t sw = static_cast<std::size_t>(w);
     const std::size_t n = sw * static_cast<std::size_t>(h);
-    ws.dir.resize(n);
-    ws.modgrad.resize(n);
+    // Every element is written below (the last column and row: undefined).
+    ws.color_dir.resize(n);
+    ws.color_norm.resize(n);
     ws.used.resize(n);
-    ws.order.clear();
-    ws.rows.resize(6 * sw);
-    double* r0[3] = {ws.rows.data(), ws.rows.data() + sw, ws.rows.data() + 2 * sw};
-    double* r1[3] = {ws.rows.data() + 3 * sw, ws.rows.data() + 4 * sw, ws.rows.data() + 5 * sw};
+    std::vector<double> row_pair(6 * sw);
+    double* r0[3] = {row_pair.data(), row_pair.data() + sw, row_pair.data() + 2 * sw};
+    double* r1[3] = {row_pair.data() + 3 * sw, row_pair.data() + 4 * sw, row_pair.data() + 5 * sw};
     rows.row(0, r0);
     double max_grad = 0.0;
     std::size_t defined = 0;
@@ -113,7 +114,7 @@ void compute_color_gradient_and_order(ColorScaledRows& rows, std::int32_t w, std
         const std::size_t at = static_cast<std::size_t>(y) * sw;
         for (std::int32_t x = 0; x + 1 < w; ++x) {
             double gx[3], gy[3];
-            for (int k = 0; k < 3; ++k) {  // LSD's 2x2 mask, as in lsd_gradient.cpp
+            for (int k = 0; k < 3; ++k) {  // LSD's 2x2 mask, as gradient_at's
                 const double d1 = r1[k][x + 1] - r0[k][x];
                 const double d2 = r0[k][x + 1] - r1[k][x];
                 gx[k] = d1 + d2;
@@ -122,24 +123,30 @@ void compute_color_gradient_and_order(ColorScaledRows& rows, std::int32_t w, std
             Dir d;
             const double norm = color_gradient_at(gx, gy, d);
             const bool def = norm > rho;
-            ws.modgrad[at + x] = norm;
-            ws.dir[at + x] = def ? d : Dir{0.0, 0.0};
+            ws.color_norm[at + x] = norm;
+            ws.color_dir[at + x] = def ? d : Dir{0.0, 0.0};
             ws.used[at + x] = def ? 0 : 2;
             defined += def ? 1 : 0;
             max_grad = def && norm > max_grad ? norm : max_grad;
         }
-        ws.dir[at + sw - 1] = {0.0, 0.0};  // the last column has no 2x2 square
-        ws.modgrad[at + sw - 1] = 0.0;
+        ws.color_dir[at + sw - 1] = {0.0, 0.0};  // the last column has no 2x2 square
+        ws.color_norm[at + sw - 1] = 0.0;
         ws.used[at + sw - 1] = 2;
         std::swap(r0, r1);
     }
     const std::size_t last = static_cast<std::size_t>(h - 1) * sw;
     for (std::size_t x = 0; x < sw; ++x) {
-        ws.dir[last + x] = {0.0, 0.0};
-        ws.modgrad[last + x] = 0.0;
+        ws.color_dir[last + x] = {0.0, 0.0};
+        ws.color_norm[last + x] = 0.0;
         ws.used[last + x] = 2;
     }
-    order_by_gradient(w, h, max_grad, defined, n_bins, ws);
+    Field f;
+    f.used = ws.used.data();
+    f.width = w;
+    f.height = h;
+    f.stored_dir = ws.color_dir.data();
+    f.stored_norm = ws.color_norm.data();
+    order_by_gradient(f, max_grad, defined, n_bins, ws);
 }
 
 }  // namespace ccm::lsd

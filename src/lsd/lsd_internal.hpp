@@ -171,81 +171,139 @@ using UninitVector = std::vector<T, DefaultInitAllocator<T>>;
 
 }  // namespace lsd
 
-/// Everything the detector allocates in proportion to the image, kept for the next call.
-struct LsdWorkspace::Buffers {
-    // Input side: a few rows only (the scaled image is never stored whole).
+namespace lsd {
+
+/// One thread's rows of the sub-sampling (ScaledRows): the input row being read, and the
+/// x-filtered input rows in a small direct-mapped cache.
+struct RowCache {
     std::vector<double> src_row;          // one input row as gray doubles
-    std::vector<double> row_cache;        // x-filtered input rows, cache_slots x out_w
-    std::vector<std::int64_t> cache_tag;  // input row held by each slot, -1 = none
-    std::vector<double> rows;             // two scaled rows for the 2x2 gradient
-    lsd::SamplingPlan plan_x, plan_y;
+    std::vector<double> rows;             // x-filtered input rows, slots x out_w
+    std::vector<std::int64_t> tag;        // input row held by each slot, -1 = none
+    std::vector<const double*> tap_rows;  // the rows of one output row's taps
+};
+
+/// Everything the detector allocates in proportion to the image, kept for the next call: what an
+/// LsdWorkspace holds (ccm/lsd.hpp keeps the type opaque).
+struct Buffers {
+    // Input side: a few rows per thread (ScaledRows::Cursor).
+    std::vector<RowCache> row_caches;  // one per worker thread
+    SamplingPlan plan_x, plan_y;
     std::vector<Image> gray_image;  // 0 or 1 image: to_gray result for colour input
-    // Per scaled pixel.
-    // Per scaled pixel; all written by compute_gradient_and_order before any read (bin_of: at
-    // the defined pixels, the only ones read), hence not zeroed on resize.
-    lsd::UninitVector<lsd::Dir> dir;          // level-line direction, (0, 0) if undefined
-    lsd::UninitVector<double> modgrad;        // gradient norm
-    lsd::UninitVector<std::uint8_t> used;     // 0 free, 1 taken by a region (USED), 2 undefined
-    lsd::UninitVector<std::uint16_t> bin_of;  // pseudo-ordering bin rank (defined pixels only)
+    // Per scaled pixel, 9 bytes: the scaled image and the marks. The gradient, the level-line
+    // direction and the norm of a pixel are not stored but recomputed from its 2x2 square of the
+    // scaled image when needed (Field::dir, Field::norm): the same operations on the same
+    // doubles give the same bits, and storing them (24 bytes per pixel) is what made LSD's
+    // scratch memory about 20 bytes per input pixel. Both are written in full by
+    // compute_gradient_and_order before any read, hence not zeroed on resize.
+    UninitVector<double> image;          // the scaled image, row-major
+    UninitVector<std::uint8_t> used;     // 0 free, 1 taken by a region (USED), 2 undefined
+    // Colour edges only (LsdOptions::color_gradient): the stored gradient field (Field's
+    // stored_dir and stored_norm), 24 bytes per scaled pixel; empty for the gray detector.
+    UninitVector<Dir> color_dir;
+    UninitVector<double> color_norm;
     std::vector<std::uint32_t> bin_start;  // counting-sort offsets, n_bins + 1
-    lsd::UninitVector<std::uint32_t> order;  // defined pixels (linear index) in pseudo-order,
-                                             // written in full after its resize
+    UninitVector<std::uint32_t> order;     // defined pixels (linear index) in pseudo-order,
+                                           // written in full after its resize
     // Per region / rectangle.
-    std::vector<lsd::Pixel> region;  // buffer of the region being grown
-    std::vector<double> log_gamma;   // lnΓ(i) for integer i, NaN = not computed yet
+    std::vector<Pixel> region;             // buffer of the region being grown
+    std::vector<double> log_gamma;         // lnΓ(i) for integer i, NaN = not computed yet
 
     std::size_t reserved_bytes() const;
 };
 
-namespace lsd {
+/// The buffers of a workspace, for the files of src/lsd/ (LsdWorkspace's friend).
+struct WorkspaceAccess {
+    static Buffers& buffers(LsdWorkspace& workspace) { return *workspace.buffers_; }
+};
 
-/// The scaled image, its size and the gradient fields the later steps read.
+/// The 2x2 gradient of the pixel whose square starts at image[j] (paper §2.2): its norm, and the
+/// level-line direction as a unit vector (the gradient turned by 90 degrees, angle atan2(gx, -gy),
+/// which keeps the light/dark polarity). A = image[j], B = its right neighbour, C = the pixel
+/// below, D = below right: gx = (B + D) - (A + C), gy = (C + D) - (A + B), via the two diagonals;
+/// |(gx, gy)| = 2 norm exactly. Every use goes through this one function, so that the stored-once
+/// and the recomputed values are the same bits.
+struct Gradient {
+    Dir dir;
+    double norm;
+};
+inline Gradient gradient_at(const double* image, std::size_t j, std::size_t stride) {
+    const double d1 = image[j + stride + 1] - image[j];
+    const double d2 = image[j + 1] - image[j + stride];
+    const double gx = d1 + d2;
+    const double gy = d1 - d2;
+    const double norm = std::sqrt((gx * gx + gy * gy) / 4.0);
+    const double inv = 1.0 / (2.0 * norm);
+    return {{-gy * inv, gx * inv}, norm};
+}
+
+/// The scaled image, its size and the marks: what the steps after the gradient read.
 struct Field {
-    const Dir* dir = nullptr;
-    const double* modgrad = nullptr;
+    const double* image = nullptr;
     std::uint8_t* used = nullptr;
     std::int32_t width = 0;
     std::int32_t height = 0;
+
+    /// Colour edges only (docs/lsd.md#colour-edges): Di Zenzo's gradient cannot be recomputed
+    /// from one scaled image, so it is stored per pixel; null for the gray detector.
+    const Dir* stored_dir = nullptr;
+    const double* stored_norm = nullptr;
+
+    /// Level-line direction of pixel j (y * width + x); (0, 0) when its angle is undefined (a
+    /// small gradient, the last row or column: marked 2, and never read past the image).
+    Dir dir(std::size_t j) const {
+        if (used[j] == 2) return {0.0, 0.0};
+        if (stored_dir) return stored_dir[j];
+        return gradient_at(image, j, static_cast<std::size_t>(width)).dir;
+    }
+    /// Gradient norm of a pixel with a defined angle.
+    double norm(std::size_t j) const {
+        if (stored_norm) return stored_norm[j];
+        return gradient_at(image, j, static_cast<std::size_t>(width)).norm;
+    }
 };
 
 // --- lsd_sampling.cpp -----------------------------------------------------------------------
 
-/// The rows of the image LSD works on, produced one at a time in increasing order: the gray
-/// input itself (scale 1) or its Gaussian sub-sampling (paper §2.1, docs/lsd.md#sub-sampling),
-/// with only a few rows in memory.
+/// The rows of the image LSD works on: the gray input itself (scale 1) or its Gaussian
+/// sub-sampling (paper §2.1, docs/lsd.md#sub-sampling), with only a few rows in memory per
+/// thread. Each row depends on the input alone, so rows can be produced in any order and on any
+/// thread (one RowCache each), with the same bits.
 class ScaledRows {
 public:
     /// Checks the samples (a non-finite float is invalid_argument), converts colour to gray and
     /// prepares the filters for an out_w x out_h result. `image` must be valid (check_view).
     Status init(const ImageView& image, const LsdOptions& o, std::int32_t out_w, std::int32_t out_h,
-                LsdWorkspace::Buffers& ws);
-    /// Row y of the result into out[0 .. out_w). Rows must be asked for in increasing order.
-    void row(std::int32_t y, double* out);
+                Buffers& ws);
+    /// Sizes a thread's cache for this image (empties it: its rows belong to an earlier image).
+    void prepare(RowCache& cache) const;
+    /// Row y of the result into out[0 .. out_w), through `cache` (prepared). Increasing y reuse
+    /// the cache best.
+    void row(std::int32_t y, double* out, RowCache& cache) const;
 
 private:
     void input_row(std::int32_t y, double* out) const;
-    const double* filtered_row(std::int64_t y);
+    const double* filtered_row(std::int64_t y, RowCache& cache) const;
 
     ImageView src_;  // gray (channel 0 is read)
-    LsdWorkspace::Buffers* ws_ = nullptr;
+    const Buffers* ws_ = nullptr;
     bool resample_ = false;
     std::int32_t out_w_ = 0;
     std::int64_t slots_ = 0;
-    std::vector<const double*> tap_rows_;
 };
 
 // --- lsd_gradient.cpp -----------------------------------------------------------------------
 
 /// 2x2 gradient, level-line angles with threshold rho (paper §2.2–2.3) and the pseudo-ordering
 /// by gradient norm in n_bins bins (§2.5; x-major order inside a bin, bins from the largest).
-/// Fills ws.dir, ws.modgrad, ws.used (0 or 2) and ws.order.
-void compute_gradient_and_order(ScaledRows& rows, std::int32_t w, std::int32_t h, double rho,
-                                int n_bins, LsdWorkspace::Buffers& ws);
+/// Fills ws.image (the scaled image), ws.used (0 or 2) and ws.order. The scaled rows and the
+/// marks are computed in bands of rows on up to `threads` threads (same bits for any count).
+void compute_gradient_and_order(const ScaledRows& rows, std::int32_t w, std::int32_t h,
+                                double rho, int n_bins, int threads, Buffers& ws);
 
-/// The pseudo-ordering alone (§2.5), from ws.modgrad and ws.used: `defined` pixels are free
-/// (used 0), the largest of their norms is max_grad. Fills ws.order (and ws.bin_of).
-void order_by_gradient(std::int32_t w, std::int32_t h, double max_grad, std::size_t defined,
-                       int n_bins, LsdWorkspace::Buffers& ws);
+/// The pseudo-ordering alone (§2.5) of the `defined` free pixels (used 0) of f, whose largest
+/// norm is max_grad: fills ws.order. Shared by the gray and the colour gradient.
+void order_by_gradient(const Field& f, double max_grad, std::size_t defined, int n_bins,
+                       Buffers& ws);
 
 // --- lsd_color_gradient.cpp -----------------------------------------------------------------
 
@@ -259,15 +317,18 @@ public:
 
 private:
     Image channel_[3];
-    LsdWorkspace::Buffers buffers_[3];
+    Buffers buffers_[3];  // each channel's sampling plan
+    RowCache caches_[3];
     ScaledRows rows_[3];
 };
 
 /// compute_gradient_and_order for colour: Di Zenzo's gradient of the three channels (largest
 /// eigenvalue of the colour structure tensor, its eigenvector oriented by the dominant channel),
 /// then the same threshold and pseudo-ordering.
+/// Fills ws.color_dir, ws.color_norm, ws.used (0 or 2) and ws.order; one thread (the colour
+/// path is opt-in and not parallelised).
 void compute_color_gradient_and_order(ColorScaledRows& rows, std::int32_t w, std::int32_t h,
-                                      double rho, int n_bins, LsdWorkspace::Buffers& ws);
+                                      double rho, int n_bins, Buffers& ws);
 
 // --- lsd_region.cpp -------------------------------------------------------------------------
 
@@ -280,9 +341,10 @@ Dir region_grow(const Field& f, Pixel seed, double tol, double cos_tol, Region& 
 Rect region_to_rect(const Field& f, const Region& region, double region_angle, double prec,
                     double p);
 
-/// Density refinement (paper §4.3): may shrink the region and release pixels. False when the
-/// region is rejected.
-bool refine(const Field& f, Region& region, double prec, double p, double density_threshold,
+/// Rectangle refinement (paper §4.3): when the rectangle is too sparse, regrows the region with a
+/// fitted tolerance and then shrinks it around the seed (releasing pixels). False when the
+/// region is rejected. ("Refine" alone names Delaunay refinement elsewhere in ccm.)
+bool refine_rectangle(const Field& f, Region& region, double prec, double p, double density_threshold,
             Rect& rect);
 
 // --- lsd_nfa.cpp ----------------------------------------------------------------------------

@@ -23,7 +23,7 @@ namespace {
 Dir region_grow_by_angle(const Field& f, Pixel seed, double tol, Region& region) {
     const std::size_t sw = static_cast<std::size_t>(f.width);
     const std::size_t s = static_cast<std::size_t>(seed.y) * sw + static_cast<std::size_t>(seed.x);
-    double theta = dir_angle(f.dir[s]);
+    double theta = dir_angle(f.dir(s));
     double sx = std::cos(theta);
     double sy = std::sin(theta);
     f.used[s] = 1;
@@ -37,7 +37,7 @@ Dir region_grow_by_angle(const Field& f, Pixel seed, double tol, Region& region)
                 const std::size_t j =
                     static_cast<std::size_t>(yy) * sw + static_cast<std::size_t>(xx);
                 if (f.used[j]) continue;
-                const double a = dir_angle(f.dir[j]);
+                const double a = dir_angle(f.dir(j));
                 if (!is_aligned(a, theta, tol)) continue;
                 f.used[j] = 1;
                 region.push_back({xx, yy});
@@ -58,13 +58,11 @@ Dir region_grow_by_angle(const Field& f, Pixel seed, double tol, Region& region)
     return region.data();
 }
 
-}  // namespace
-
-Dir region_grow(const Field& f, Pixel seed, double tol, double cos_tol, Region& region) {
-    region.clear();
-    region.push_back(seed);
-    if (tol > kDotTestMaxTol) return region_grow_by_angle(f, seed, tol, region);
-
+// The dot-product region growing of region_grow, over the level-line directions dir_of(j): a
+// template so that the gray detector's recomputed directions (gradient_at) and the colour
+// detector's stored ones compile to the same tight loop.
+template <typename DirOf>
+Dir region_grow_by_dot(const Field& f, Pixel seed, double cos_tol, Region& region, DirOf dir_of) {
     // The region angle theta = atan2(sy, sx) changes after every addition; a pixel of direction
     // u is aligned when u . (sx, sy) >= |(sx, sy)| cos(tol), so theta itself is never needed
     // here. Neighbours are visited x-major (x - 1 .. x + 1 outer, y inner), as the reference.
@@ -72,10 +70,10 @@ Dir region_grow(const Field& f, Pixel seed, double tol, double cos_tol, Region& 
     const std::ptrdiff_t sw = w;
     const std::size_t s0 = static_cast<std::size_t>(seed.y) * static_cast<std::size_t>(w) +
                            static_cast<std::size_t>(seed.x);
-    const Dir* dir = f.dir;
     std::uint8_t* used = f.used;
-    double sx = dir[s0].c;
-    double sy = dir[s0].s;
+    const Dir d0 = dir_of(s0);
+    double sx = d0.c;
+    double sy = d0.s;
     double thr = cos_tol * std::sqrt(sx * sx + sy * sy);
     used[s0] = 1;
     // Offsets of the 8 neighbours in visiting order, and their (dx, dy).
@@ -95,7 +93,7 @@ Dir region_grow(const Field& f, Pixel seed, double tol, double cos_tol, Region& 
             for (int k = 0; k < 8; ++k) {
                 const std::ptrdiff_t j = c + offsets[k];
                 if (used[j]) continue;  // taken, or undefined (2)
-                const Dir d = dir[j];
+                const Dir d = dir_of(static_cast<std::size_t>(j));
                 if (!(d.c * sx + d.s * sy >= thr)) continue;
                 used[j] = 1;
                 if (count == cap) px = grow_region(region, count, cap);
@@ -113,7 +111,7 @@ Dir region_grow(const Field& f, Pixel seed, double tol, double cos_tol, Region& 
                 const std::size_t j = static_cast<std::size_t>(yy) * static_cast<std::size_t>(w) +
                                       static_cast<std::size_t>(xx);
                 if (used[j]) continue;
-                const Dir d = dir[j];
+                const Dir d = dir_of(j);
                 if (!(d.c * sx + d.s * sy >= thr)) continue;
                 used[j] = 1;
                 if (count == cap) px = grow_region(region, count, cap);
@@ -126,6 +124,24 @@ Dir region_grow(const Field& f, Pixel seed, double tol, double cos_tol, Region& 
     }
     region.set_size(count);
     return {sx, sy};
+}
+
+}  // namespace
+
+Dir region_grow(const Field& f, Pixel seed, double tol, double cos_tol, Region& region) {
+    region.clear();
+    region.push_back(seed);
+    if (tol > kDotTestMaxTol) return region_grow_by_angle(f, seed, tol, region);
+    if (f.stored_dir) {
+        const Dir* stored = f.stored_dir;
+        return region_grow_by_dot(f, seed, cos_tol, region,
+                                  [stored](std::size_t j) { return stored[j]; });
+    }
+    const double* image = f.image;
+    const std::size_t stride = static_cast<std::size_t>(f.width);
+    return region_grow_by_dot(f, seed, cos_tol, region, [image, stride](std::size_t j) {
+        return gradient_at(image, j, stride).dir;
+    });
 }
 
 namespace {
@@ -159,8 +175,7 @@ Rect region_to_rect(const Field& f, const Region& region, double region_angle, d
     // Centre of mass, pixels weighted by their gradient norm.
     double cx = 0.0, cy = 0.0, sum = 0.0;
     for (const Pixel& q : region) {
-        const double wgt =
-            f.modgrad[static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x)];
+        const double wgt = f.norm(static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x));
         cx += q.x * wgt;
         cy += q.y * wgt;
         sum += wgt;
@@ -169,8 +184,7 @@ Rect region_to_rect(const Field& f, const Region& region, double region_angle, d
     cy /= sum;
     double ixx = 0.0, iyy = 0.0, ixy = 0.0;
     for (const Pixel& q : region) {
-        const double wgt =
-            f.modgrad[static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x)];
+        const double wgt = f.norm(static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x));
         const double ex = q.x - cx, ey = q.y - cy;
         ixx += ey * ey * wgt;
         iyy += ex * ex * wgt;
@@ -235,8 +249,8 @@ bool reduce_radius(const Field& f, Region& region, double region_angle, double p
 
 }  // namespace
 
-bool refine(const Field& f, Region& region, double prec, double p, double density_threshold,
-            Rect& rect) {
+bool refine_rectangle(const Field& f, Region& region, double prec, double p,
+                      double density_threshold, Rect& rect) {
     if (density_of(region, rect) >= density_threshold) return true;
 
     // First remedy: a tolerance fitted to the angles near the seed (twice their standard
@@ -244,7 +258,7 @@ bool refine(const Field& f, Region& region, double prec, double p, double densit
     // precision, as LSD 1.6 does (docs/lsd.md#regions-rectangles-and-refinement).
     const std::size_t sw = static_cast<std::size_t>(f.width);
     const Pixel seed = region[0];
-    const Dir dc = f.dir[static_cast<std::size_t>(seed.y) * sw + static_cast<std::size_t>(seed.x)];
+    const Dir dc = f.dir(static_cast<std::size_t>(seed.y) * sw + static_cast<std::size_t>(seed.x));
     double sum = 0.0, s_sum = 0.0;
     int n = 0;
     for (const Pixel& q : region) {
@@ -252,7 +266,7 @@ bool refine(const Field& f, Region& region, double prec, double p, double densit
         f.used[j] = 0;
         if (dist(seed.x, seed.y, q.x, q.y) < rect.width) {
             // Signed angle from the seed's direction to this pixel's, in (-pi, pi].
-            const Dir dj = f.dir[j];
+            const Dir dj = f.dir(j);
             const double d = std::atan2(dc.c * dj.s - dc.s * dj.c, dc.c * dj.c + dc.s * dj.s);
             sum += d;
             s_sum += d * d;

@@ -36,19 +36,21 @@ Status fit_mesh_colors(const PolygonMesh& mesh, const ImageView& image, const Im
     cov.limits = options.limits;
     Status st = compute_coverage(mesh, image.width, image.height, cov, coverage);
     if (!st) return stage_error("coverage", st);
+    FitOptions fit_options = options.fit;
+    fit_options.threads = options.threads;
     const bool colour = image.channels >= 3;
     if (colour) {
         // The colour fit and the gray one share the coverage: one call, one pass over the
         // pixels and one normal matrix for both (same results as two fit_colors calls).
         const ImageView images[2] = {image, gray_view};
         ColorFit fits[2];
-        st = fit_colors(coverage, images, 2, options.fit, fits);
+        st = fit_colors(coverage, images, 2, fit_options, fits);
         if (!st) return stage_error("colors", st);
         fit = std::move(fits[0]);
         nrms_rgb = fit.nrms;
         nrms = fits[1].nrms;
     } else {
-        st = fit_colors(coverage, gray_view, options.fit, fit);
+        st = fit_colors(coverage, gray_view, fit_options, fit);
         if (!st) return stage_error("colors", st);
         nrms = fit.nrms;
     }
@@ -238,6 +240,7 @@ Status run_pipeline(const ImageView& image, const PipelineOptions& options, Pipe
     lsd.limits = options.limits;
     lsd.color_gradient = image.channels >= 3 && use_color_edges(options);
     result.color_edges = lsd.color_gradient;
+    lsd.threads = options.threads;
     st = detect_segments(lsd.color_gradient ? image : gray_view, lsd, result.segments);
     if (!st) return stage_error("lsd", st);
     if (options.method == Method::ccm) {
