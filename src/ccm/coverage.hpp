@@ -22,6 +22,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace ccm {
@@ -132,5 +133,37 @@ struct PixelArea {
 };
 Status polygon_pixel_areas(const std::vector<Vec2>& polygon, std::int32_t width,
                            std::int32_t height, std::vector<PixelArea>& out);
+
+/// Exact moments of polygons over an image, for costs of candidate faces (the error objective,
+/// docs/error-mesh.md): for a simple polygon P with a = Area(B_p ∩ P), the sums Σa, Σa·I_c and
+/// Σa·I_c² over the pixels p and channels c, from the same exact rasterisation as
+/// compute_coverage (docs/coverage.md#signed-area-accumulation). Whole pixel runs are summed from
+/// per-row prefix sums, so a polygon costs O(its perimeter in pixels), not O(its area).
+class PolygonMoments {
+public:
+    PolygonMoments();
+    ~PolygonMoments();
+    PolygonMoments(PolygonMoments&&) noexcept;
+    PolygonMoments& operator=(PolygonMoments&&) noexcept;
+    /// `samples`: width x height pixels, row-major, `channels` (1 to 4) interleaved, finite.
+    /// invalid_argument when the sizes do not match or a sample is not finite; the object is then
+    /// empty (channels() == 0).
+    Status reset(std::vector<float> samples, std::int32_t channels, std::int32_t width,
+                 std::int32_t height);
+    std::int32_t channels() const { return channels_; }
+    /// Values per moment record: Σa, then Σa·I_c for every channel, then Σa·I_c².
+    std::size_t stride() const { return 1 + 2 * static_cast<std::size_t>(channels_); }
+    /// Adds the moments of the simple polygon pts[0..n-1] (either orientation; finite points of
+    /// magnitude < 2^30; parts outside the image count for nothing) to m[0 .. stride()). Fewer
+    /// than 3 points, or an empty object, add nothing.
+    void add(const Vec2* pts, std::size_t n, double* m);
+
+private:
+    struct Scratch;  // the rasteriser's buffers, reused across polygons
+    std::vector<float> samples_;
+    std::vector<double> prefix_;  // per row and channel: W + 1 sums of I, then W + 1 of I²
+    std::int32_t channels_ = 0, width_ = 0, height_ = 0;
+    std::unique_ptr<Scratch> scratch_;
+};
 
 }  // namespace ccm

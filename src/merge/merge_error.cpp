@@ -17,8 +17,8 @@
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
 #include "merge/merge_internal.hpp"
-#include "merge/moment_raster.hpp"
 
+#include "ccm/coverage.hpp"
 #include "ccm/error_mesh.hpp"
 #include "ccm/image.hpp"
 #include "ccm/predicates.hpp"
@@ -26,10 +26,11 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace ccm::merge_detail {
 
-void Merger::init_error(const std::vector<double>& triangle_moments, MomentRaster& raster) {
+void Merger::init_error(const std::vector<double>& triangle_moments, PolygonMoments& raster) {
     error_mode_ = true;
     raster_ = &raster;
     channels_ = raster.channels();
@@ -242,7 +243,7 @@ Status cost_samples(const ImageView& image, std::vector<float>& pixels, std::int
 }
 
 // Σa, Σa·I_c, Σa·I_c² of every triangle, each rasterised exactly once.
-void triangle_moments(const TriMesh& mesh, merge_detail::MomentRaster& raster,
+void triangle_moments(const TriMesh& mesh, PolygonMoments& raster,
                       std::vector<double>& moments) {
     const std::size_t stride = raster.stride();
     moments.assign(mesh.triangles.size() * stride, 0.0);
@@ -283,7 +284,9 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
             return Status::error(StatusCode::invalid_argument,
                                  "error merge: a mesh vertex lies outside the image");
     }
-    merge_detail::MomentRaster raster(pixels, channels, image.width, image.height);
+    PolygonMoments raster;
+    st = raster.reset(std::move(pixels), channels, image.width, image.height);
+    if (!st) return st;
     std::vector<double> moments;
     triangle_moments(mesh, raster, moments);
     merger.init_error(moments, raster);

@@ -10,6 +10,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "ccm/coverage.hpp"
 #include "ccm/merge.hpp"
 
 #include <cstdint>
@@ -65,7 +66,7 @@ public:
     // --- error objective (merge_error.cpp; ccm/error_mesh.hpp) ---------------------------------
     /// Per-triangle moments (stride 1 + 2·channels) and the image (channels interleaved, 0..255)
     /// that cut vertices and recomputations read. Call after build().
-    void init_error(const std::vector<double>& triangle_moments, class MomentRaster& raster);
+    void init_error(const std::vector<double>& triangle_moments, PolygonMoments& raster);
     /// Merges cheapest first until at most `target` faces (0: threshold mode, refusing merges above
     /// `max_cost_nrms`); with `perturb_pass` the paper's perturbations are allowed. Returns the
     /// number of merges. `on_count` is called at every face count in `counts` on the way down.
@@ -169,7 +170,7 @@ private:
     std::vector<double> region_m_;  // stride 1 + 2·channels
     std::int32_t channels_ = 1;
     std::size_t stride_ = 3;
-    class MomentRaster* raster_ = nullptr;
+    PolygonMoments* raster_ = nullptr;
     struct CostEntry {
         double cost;
         std::uint32_t edge;

@@ -1,0 +1,98 @@
+// coverage/moments.cpp — exact polygon moments over an image (PolygonMoments, ccm/coverage.hpp):
+// the exact rasteriser of compute_coverage (coverage_internal.hpp) with whole pixel runs summed
+// from per-row prefix sums.
+// SPDX-License-Identifier: MIT
+#include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
+
+#include "ccm/coverage.hpp"
+#include "coverage/coverage_internal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace ccm {
+
+struct PolygonMoments::Scratch {
+    raster::Scratch raster;
+    std::vector<raster::Cell> cells;
+    std::vector<raster::Run> runs;
+};
+
+PolygonMoments::PolygonMoments() = default;
+PolygonMoments::~PolygonMoments() = default;
+PolygonMoments::PolygonMoments(PolygonMoments&&) noexcept = default;
+PolygonMoments& PolygonMoments::operator=(PolygonMoments&&) noexcept = default;
+
+Status PolygonMoments::reset(std::vector<float> samples, std::int32_t channels, std::int32_t width,
+                             std::int32_t height) {
+    samples_.clear();
+    prefix_.clear();
+    channels_ = width_ = height_ = 0;
+    if (channels < 1 || channels > 4 || width < 1 || height < 1 ||
+        samples.size() != static_cast<std::size_t>(channels) * static_cast<std::size_t>(width) *
+                              static_cast<std::size_t>(height))
+        return Status::error(StatusCode::invalid_argument,
+                             "polygon moments: sample count does not match channels x width x height");
+    for (const float v : samples)
+        if (!std::isfinite(v))
+            return Status::error(StatusCode::invalid_argument, "polygon moments: a sample is not finite");
+    samples_ = std::move(samples);
+    channels_ = channels;
+    width_ = width;
+    height_ = height;
+    if (!scratch_) scratch_.reset(new Scratch);
+    const std::size_t row = 2 * static_cast<std::size_t>(channels) * (static_cast<std::size_t>(width) + 1);
+    prefix_.assign(row * static_cast<std::size_t>(height), 0.0);
+    for (std::int32_t y = 0; y < height; ++y) {
+        for (std::int32_t c = 0; c < channels; ++c) {
+            double* s1 = &prefix_[y * row + 2 * c * (width + 1)];
+            double* s2 = s1 + width + 1;
+            for (std::int32_t x = 0; x < width; ++x) {
+                const double v = samples_[(static_cast<std::size_t>(y) * width + x) * channels + c];
+                s1[x + 1] = s1[x] + v;
+                s2[x + 1] = s2[x] + v * v;
+            }
+        }
+    }
+    return Status::success();
+}
+
+void PolygonMoments::add(const Vec2* pts, std::size_t n, double* m) {
+    if (n < 3 || channels_ == 0) return;
+    double twice_area = 0;
+    for (std::size_t i = 1; i + 1 < n; ++i) twice_area += cross(pts[i] - pts[0], pts[i + 1] - pts[0]);
+    const double sign = twice_area < 0 ? -1.0 : 1.0;
+    std::vector<raster::Cell>& cells = scratch_->cells;
+    std::vector<raster::Run>& runs = scratch_->runs;
+    cells.clear();
+    runs.clear();
+    raster::rasterize_polygon(pts, n, scratch_->raster, cells, runs);
+    const std::size_t row = 2 * static_cast<std::size_t>(channels_) * (static_cast<std::size_t>(width_) + 1);
+    for (const raster::Run& r : runs) {
+        if (r.y < 0 || r.y >= height_) continue;
+        const std::int32_t x0 = std::max(r.x0, 0), x1 = std::min(r.x1, width_);
+        if (x1 <= x0) continue;
+        const double a = sign * r.winding;
+        m[0] += a * (x1 - x0);
+        for (std::int32_t c = 0; c < channels_; ++c) {
+            const double* s1 = &prefix_[r.y * row + 2 * c * (width_ + 1)];
+            const double* s2 = s1 + width_ + 1;
+            m[1 + c] += a * (s1[x1] - s1[x0]);
+            m[1 + channels_ + c] += a * (s2[x1] - s2[x0]);
+        }
+    }
+    for (const raster::Cell& cell : cells) {
+        if (cell.y < 0 || cell.y >= height_ || cell.x < 0 || cell.x >= width_) continue;
+        const double a = sign * cell.area;
+        const std::size_t p = static_cast<std::size_t>(cell.y) * width_ + cell.x;
+        m[0] += a;
+        for (std::int32_t c = 0; c < channels_; ++c) {
+            const double v = samples_[p * channels_ + c];
+            m[1 + c] += a * v;
+            m[1 + channels_ + c] += a * v * v;
+        }
+    }
+}
+
+}  // namespace ccm
