@@ -5,9 +5,12 @@
 // SPDX-License-Identifier: MIT
 #include "catch2/catch.hpp"
 
+#include "ccm/coverage.hpp"
 #include "ccm/error_mesh.hpp"
+#include "ccm/merge.hpp"
 #include "ccm/pipeline.hpp"
 #include "ccm/io.hpp"
+#include "support/data_paths.hpp"
 #include "support/rng.hpp"
 #include "support/run_command.hpp"
 
@@ -81,7 +84,104 @@ ccm::PipelineOptions error_options(std::vector<std::size_t> counts) {
     return opt;
 }
 
+// RE with mean colours per face (Definition 1), from the exact moments of the faces.
+double mean_colour_re(const ccm::PolygonMesh& mesh, ccm::PolygonMoments& moments) {
+    double re = 0.0;
+    for (const auto& f : mesh.faces) {
+        std::vector<ccm::Vec2> pts;
+        for (std::uint32_t v : f) pts.push_back(mesh.vertices[v]);
+        double m[3] = {0, 0, 0};
+        moments.add(pts.data(), pts.size(), m);
+        if (m[0] > 0) re += m[2] - m[1] * m[1] / m[0];
+    }
+    return re;
+}
+
+ccm::PolygonMoments gray_moments(const ccm::Image& img) {
+    std::vector<float> samples(img.bytes.begin(), img.bytes.end());
+    ccm::PolygonMoments moments;
+    REQUIRE(moments.reset(std::move(samples), 1, img.width, img.height).ok());
+    return moments;
+}
+
+// The error merge without vertex optimisation on `img` at `count` faces, then optimize_vertices
+// on its mesh: RE falls, every guarantee holds (validate_convex_mesh with G), topology stays,
+// and a second run gives the same bits. Returns the number of moves.
+std::size_t check_vertex_optimisation(const ccm::Image& img, std::size_t count) {
+    ccm::PipelineOptions opt = error_options({count});
+    opt.error.vertex_sweeps = 0;
+    ccm::PipelineResult r;
+    REQUIRE(ccm::run_pipeline(img.view(), opt, r).ok());
+    REQUIRE(r.validation.ok);
+    ccm::PolygonMoments moments = gray_moments(img);
+    const double before = mean_colour_re(r.polygons, moments);
+    ccm::PolygonMesh mesh = r.polygons, again = r.polygons;
+    ccm::ErrorMeshOptions vopt;
+    ccm::VertexOptimizationReport report, report2;
+    REQUIRE(ccm::optimize_vertices(mesh, moments, img.width, img.height, opt.merge.min_angle_deg, vopt,
+                                   report).ok());
+    REQUIRE(ccm::optimize_vertices(again, moments, img.width, img.height, opt.merge.min_angle_deg, vopt,
+                                   report2).ok());
+    const double after = mean_colour_re(mesh, moments);
+    INFO("RE before " << before << ", after " << after << ", moves " << report.moves);
+    CHECK(after <= before * (1 + 1e-12));
+    if (report.moves > 0) CHECK(after < before);
+    const ccm::ConvexMeshReport v =
+        ccm::validate_convex_mesh(mesh, img.width, img.height, &r.graph, opt.merge.min_angle_deg);
+    INFO(v.message);
+    CHECK(v.ok);
+    CHECK(mesh.faces == r.polygons.faces);
+    CHECK(mesh.constrained_edges == r.polygons.constrained_edges);
+    REQUIRE(again.vertices.size() == mesh.vertices.size());
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        CHECK(again.vertices[i].x == mesh.vertices[i].x);
+        CHECK(again.vertices[i].y == mesh.vertices[i].y);
+    }
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {  // G's vertices and the corners stay
+        const ccm::Vec2 a = r.polygons.vertices[i], b = mesh.vertices[i];
+        const bool corner = (a.x == 0 || a.x == img.width) && (a.y == 0 || a.y == img.height);
+        if (corner) CHECK(a == b);
+        if (a.x == 0 || a.x == img.width) CHECK(b.x == a.x);  // border vertices slide along it
+        if (a.y == 0 || a.y == img.height) CHECK(b.y == a.y);
+    }
+    return report.moves;
+}
+
 }  // namespace
+
+TEST_CASE("error mesh: vertex optimisation lowers RE and keeps every guarantee", "[error_mesh]") {
+    SplitMix64 rng{20261221};
+    std::size_t moves = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        const int w = 40 + static_cast<int>(rng.below(30)), h = 32 + static_cast<int>(rng.below(30));
+        const ccm::Image img = random_image(rng, w, h);
+        INFO("trial " << trial);
+        moves += check_vertex_optimisation(img, 10 + rng.below(60));
+    }
+    CHECK(moves > 0);
+    ccm::Image camera;
+    REQUIRE(ccm::load_image(ccm::test_support::repo_data("camera.pgm"), camera).ok());
+    CHECK(check_vertex_optimisation(camera, 800) > 0);
+}
+
+TEST_CASE("error mesh: vertex optimisation refuses bad input and leaves the mesh alone", "[error_mesh]") {
+    ccm::PolygonMesh mesh;
+    mesh.vertices = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+    mesh.faces = {{0, 3, 2, 1}};
+    ccm::PolygonMoments empty;
+    ccm::VertexOptimizationReport report;
+    CHECK(ccm::optimize_vertices(mesh, empty, 4, 4, 20, {}, report).code == ccm::StatusCode::invalid_argument);
+    ccm::PolygonMoments moments;
+    CHECK(moments.reset(std::vector<float>(15, 1.0f), 1, 4, 4).code == ccm::StatusCode::invalid_argument);
+    CHECK(moments.channels() == 0);
+    REQUIRE(moments.reset(std::vector<float>(16, 1.0f), 1, 4, 4).ok());
+    ccm::PolygonMesh bad = mesh;
+    bad.faces[0][2] = 9;
+    CHECK(ccm::optimize_vertices(bad, moments, 4, 4, 20, {}, report).code == ccm::StatusCode::invalid_argument);
+    CHECK(bad.vertices == mesh.vertices);
+    CHECK(ccm::optimize_vertices(mesh, moments, 4, 4, 20, {}, report).ok());  // nothing to move
+    CHECK(report.moves == 0);
+}
 
 TEST_CASE("error mesh: an edge G does not have is found at a small count", "[error_mesh]") {
     const ccm::Image img = step_image(64, 48);

@@ -157,6 +157,8 @@ public:
     /// magnitude < 2^30; parts outside the image count for nothing) to m[0 .. stride()). Fewer
     /// than 3 points, or an empty object, add nothing.
     void add(const Vec2* pts, std::size_t n, double* m);
+    /// Sample of channel c at pixel y * width + x. Pre: both in range.
+    float sample(std::size_t pixel, std::int32_t c) const { return samples_[pixel * channels_ + c]; }
 
 private:
     struct Scratch;  // the rasteriser's buffers, reused across polygons

@@ -17,6 +17,7 @@
 #pragma once
 
 #include "ccm/core.hpp"
+#include "ccm/coverage.hpp"
 #include "ccm/image.hpp"
 #include "ccm/merge.hpp"
 #include "ccm/triangulation.hpp"
@@ -51,6 +52,13 @@ struct ErrorMeshOptions {
     double min_cell_px = 2.0;
     /// Added points keep this distance (pixels) from G, so the refinement does not crowd G.
     double graph_clearance_px = 1.5;
+    /// Vertex optimisation after the merge (docs/error-mesh.md#vertex-optimisation): at most this
+    /// many sweeps over the vertices (fewer when a sweep moves none). 0: vertices stay where the
+    /// merge left them.
+    std::uint32_t vertex_sweeps = 2;
+    /// Candidate positions evaluated per vertex and sweep at most (the effort bound; each costs
+    /// two exact triangle rasterisations per face around the vertex). Must be ≥ 1.
+    std::uint32_t vertex_evaluations = 4;
 };
 
 /// What the error merge did.
@@ -61,6 +69,14 @@ struct ErrorMergeReport {
     std::size_t star_splits = 0;
     std::size_t refused_by_cost = 0;   ///< merges above max_merge_cost (threshold mode)
     bool stuck = false;                ///< a requested count could not be reached
+    std::size_t vertex_moves = 0;      ///< vertex moves of the vertex optimisation (all counts)
+};
+
+/// What optimize_vertices did.
+struct VertexOptimizationReport {
+    std::size_t sweeps = 0;
+    std::size_t moves = 0;       ///< accepted moves (each lowers RE with mean colours)
+    double max_move_px = 0.0;    ///< largest distance of a vertex from where it started
 };
 
 /// Steiner points for the densification (step 1 above): at most `count` points, at quadtree leaf
@@ -83,5 +99,20 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
                       const ErrorMeshOptions& options, const std::vector<std::size_t>& counts,
                       std::vector<PolygonMesh>& outs, std::vector<MergeReport>& reports,
                       ErrorMergeReport& error_report);
+
+/// Vertex optimisation (docs/error-mesh.md#vertex-optimisation): moves the vertices of the convex
+/// mesh `mesh` of the width x height image of `moments` to lower RE with mean colours per face:
+/// free vertices (no constrained edge, inside the image) anywhere, a vertex between exactly two
+/// collinear constrained edges (a Steiner point on G, a vertex of the border) along them; other
+/// vertices stay. A move is accepted only when it lowers RE and every corner it changes stays
+/// strictly convex (exact orient2d) with an angle ≥ min(min_angle_deg, its angle before), so the
+/// post-conditions of merge_convex stay true and G stays covered. At most options.vertex_sweeps
+/// sweeps in vertex order, options.vertex_evaluations candidates per vertex and sweep.
+/// Deterministic. Topology (faces, constrained_edges) is unchanged.
+/// Errors: invalid_argument (empty `moments`, bad indices, faces of < 3 vertices, a bound outside
+/// [0, 180)); `mesh` is then unchanged.
+Status optimize_vertices(PolygonMesh& mesh, PolygonMoments& moments, double width, double height,
+                         double min_angle_deg, const ErrorMeshOptions& options,
+                         VertexOptimizationReport& report);
 
 }  // namespace ccm

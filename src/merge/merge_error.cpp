@@ -217,6 +217,8 @@ Status check_error_options(const ErrorMeshOptions& o) {
     if (!(o.graph_clearance_px >= 0) || !std::isfinite(o.graph_clearance_px))
         return Status::error(StatusCode::invalid_argument,
                              "error merge: graph_clearance_px must be finite and >= 0");
+    if (o.vertex_evaluations < 1)
+        return Status::error(StatusCode::invalid_argument, "error merge: vertex_evaluations must be >= 1");
     return Status::success();
 }
 
@@ -252,6 +254,18 @@ void triangle_moments(const TriMesh& mesh, PolygonMoments& raster,
         const Vec2 pts[3] = {mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]};
         raster.add(pts, 3, &moments[t * stride]);
     }
+}
+
+// Vertex optimisation of one output mesh (the merger's own state is not touched, so the merge
+// goes on to smaller counts from where it was).
+Status improve_vertices(PolygonMesh& out, PolygonMoments& raster, const ImageView& image,
+                        const MergeOptions& merge_options, const ErrorMeshOptions& options,
+                        ErrorMergeReport& error_report) {
+    VertexOptimizationReport vr;
+    const Status st = optimize_vertices(out, raster, image.width, image.height,
+                                        merge_options.min_angle_deg, options, vr);
+    error_report.vertex_moves += vr.moves;
+    return st;
 }
 
 Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOptions& merge_options,
@@ -303,6 +317,8 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
         outs.resize(1);
         reports.resize(1);
         merger.snapshot(outs[0], reports[0]);
+        st = improve_vertices(outs[0], raster, image, merge_options, options, error_report);
+        if (!st) return st;
         error_report.cost_merges = merger.stats.merges;
         error_report.perturbed_merges = merger.stats.perturb_merges;
         return Status::success();
@@ -337,6 +353,8 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
         }
         if (merger.faces() > target) error_report.stuck = true;
         merger.snapshot(outs[i], reports[i]);
+        st = improve_vertices(outs[i], raster, image, merge_options, options, error_report);
+        if (!st) return st;
     }
     error_report.cost_merges = merger.stats.merges;
     error_report.perturbed_merges = merger.stats.perturb_merges;
