@@ -55,10 +55,13 @@ struct ErrorMeshOptions {
     /// Vertex optimisation after the merge (docs/error-mesh.md#vertex-optimisation): at most this
     /// many sweeps over the vertices (fewer when a sweep moves none). 0: vertices stay where the
     /// merge left them.
-    std::uint32_t vertex_sweeps = 2;
+    std::uint32_t vertex_sweeps = 1;
     /// Candidate positions evaluated per vertex and sweep at most (the effort bound; each costs
     /// two exact triangle rasterisations per face around the vertex). Must be ≥ 1.
     std::uint32_t vertex_evaluations = 4;
+    /// Share of the movable vertices visited per sweep: those with the largest predicted gain
+    /// (the derivative of RE times the first step). In (0, 1].
+    double vertex_fraction = 0.5;
 };
 
 /// What the error merge did.

@@ -219,6 +219,8 @@ Status check_error_options(const ErrorMeshOptions& o) {
                              "error merge: graph_clearance_px must be finite and >= 0");
     if (o.vertex_evaluations < 1)
         return Status::error(StatusCode::invalid_argument, "error merge: vertex_evaluations must be >= 1");
+    if (!(o.vertex_fraction > 0 && o.vertex_fraction <= 1))
+        return Status::error(StatusCode::invalid_argument, "error merge: vertex_fraction must be in (0, 1]");
     return Status::success();
 }
 

@@ -4,17 +4,19 @@
 //
 // A move of vertex w to p changes only the faces around w, and in each such face f (corner
 // u-w-v, strictly convex before and after) exactly the triangle u-w-v becomes u-p-v: the rest of
-// f is the polygon with w left out, the same before and after. So the new moments of f are
-// M_f − M(u,w,v) + M(u,p,v), two exact triangle rasterisations (PolygonMoments), and the change of
-// RE is exact up to rounding. A pattern search per vertex (8 directions for a free vertex, 2 along
-// its line for a vertex between two collinear constrained edges: a Steiner point on G or a border
-// vertex), with halving steps and a bounded number of evaluations, accepts the best move that
+// f is the polygon with w left out, the same before and after: f gains the signed quadrilateral
+// u-p-v-w, i.e. the thin triangles the edges w-u and w-v sweep, each shared with the face across
+// the edge. One exact rasterisation per edge at w (PolygonMoments) gives the new moments, and the
+// change of RE is exact up to rounding. A line search per vertex (anywhere for a free vertex,
+// along its line for a vertex between two collinear constrained edges: a Steiner point on G or a
+// border vertex) along minus the derivative of RE, with halving steps and a bounded number of
+// evaluations, and only at the vertices of largest predicted gain, accepts the first move that
 // lowers RE and keeps every corner it changes strictly convex (exact orient2d) with its angle
 // ≥ min(bound, its angle before). Faces stay positively oriented and convex, and the outline of
 // w's star does not change, so the faces still tile the image: the winding numbers of the star's
 // faces sum to that of its outline, each is 0 or 1, so none overlap. Constrained edges keep their
-// line (sliding vertices stay on it), so G stays covered. Vertices are visited in index order:
-// deterministic.
+// line (sliding vertices stay on it), so G stays covered. Vertices are visited by predicted gain,
+// ties by index: deterministic.
 //
 // SPDX-License-Identifier: MIT
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
@@ -51,9 +53,9 @@ struct Corner {
 class VertexOptimizer {
 public:
     VertexOptimizer(PolygonMesh& mesh, PolygonMoments& moments, double bound_rad, double width,
-                    double height, std::size_t max_evaluations)
+                    double height, std::size_t max_evaluations, double fraction)
         : mesh_(mesh), moments_(moments), stride_(moments.stride()), bound_rad_(bound_rad),
-          width_(width), height_(height), max_evaluations_(max_evaluations) {
+          width_(width), height_(height), max_evaluations_(max_evaluations), fraction_(fraction) {
         index_corners();
         classify_vertices();
         face_m_.assign(mesh_.faces.size() * stride_, 0.0);
@@ -73,8 +75,7 @@ public:
         std::vector<std::uint8_t> visit = first_sweep_ ? std::vector<std::uint8_t>(n, 1) : changed_;
         first_sweep_ = false;
         changed_.assign(n, 0);
-        for (std::uint32_t w = 0; w < n; ++w) {
-            if (mobility_[w] == Mobility::fixed || !visit[w]) continue;
+        for (std::uint32_t w : visiting_order(visit)) {
             const std::size_t m = optimise_vertex(w);
             if (m == 0) continue;
             moves += m;
@@ -85,6 +86,35 @@ public:
             }
         }
         return moves;
+    }
+
+    // The mobile vertices to visit, the share `fraction_` of them with the largest predicted
+    // gain (|derivative| times the first step) first; ties by index.
+    std::vector<std::uint32_t> visiting_order(const std::vector<std::uint8_t>& visit) {
+        std::vector<std::pair<double, std::uint32_t>> ranked;
+        for (std::uint32_t w = 0; w < mesh_.vertices.size(); ++w) {
+            if (mobility_[w] == Mobility::fixed || !visit[w]) continue;
+            Vec2 g = gradient(w);
+            if (mobility_[w] == Mobility::slide) g = dot(g, slide_dir_[w]) * slide_dir_[w];
+            ranked.push_back({std::sqrt(dot(g, g)) * first_step(w), w});
+        }
+        std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
+            return a.first != b.first ? a.first > b.first : a.second < b.second;
+        });
+        const std::size_t keep = static_cast<std::size_t>(std::ceil(fraction_ * ranked.size()));
+        std::vector<std::uint32_t> order;
+        for (std::size_t i = 0; i < std::min(keep, ranked.size()); ++i) order.push_back(ranked[i].second);
+        return order;
+    }
+
+    double first_step(std::uint32_t w) const {
+        double shortest = kMaxStepPx * 4;
+        for (std::uint32_t k = corner_start_[w]; k < corner_start_[w + 1]; ++k) {
+            const Corner c = corners_[k];
+            const Vec2 u = at(c.face, c.index + mesh_.faces[c.face].size() - 1) - mesh_.vertices[w];
+            shortest = std::min(shortest, std::sqrt(dot(u, u)));
+        }
+        return std::min(kMaxStepPx, 0.25 * shortest);
     }
 
     double max_move_px() const { return max_move_; }
@@ -366,6 +396,7 @@ private:
     std::size_t stride_;
     double bound_rad_, width_, height_;
     std::size_t max_evaluations_;
+    double fraction_;
     double max_move_ = 0.0;
     bool first_sweep_ = true;
     std::vector<std::uint8_t> changed_;  // vertices of faces that a move of this sweep changed
@@ -388,6 +419,8 @@ Status optimize_vertices(PolygonMesh& mesh, PolygonMoments& moments, double widt
     report = VertexOptimizationReport{};
     if (moments.channels() == 0)
         return Status::error(StatusCode::invalid_argument, "vertex optimisation: no image moments");
+    if (options.vertex_evaluations < 1 || !(options.vertex_fraction > 0 && options.vertex_fraction <= 1))
+        return Status::error(StatusCode::invalid_argument, "vertex optimisation: effort options out of range");
     if (!(min_angle_deg >= 0) || !(min_angle_deg < 180))
         return Status::error(StatusCode::invalid_argument, "vertex optimisation: angle bound out of range");
     for (const auto& f : mesh.faces) {
@@ -398,7 +431,7 @@ Status optimize_vertices(PolygonMesh& mesh, PolygonMoments& moments, double widt
     }
     if (options.vertex_sweeps == 0 || mesh.faces.empty()) return Status::success();
     const double bound_rad = min_angle_deg * (3.14159265358979323846 / 180.0);
-    VertexOptimizer opt(mesh, moments, bound_rad, width, height, options.vertex_evaluations);
+    VertexOptimizer opt(mesh, moments, bound_rad, width, height, options.vertex_evaluations, options.vertex_fraction);
     for (std::uint32_t s = 0; s < options.vertex_sweeps; ++s) {
         const std::size_t moves = opt.sweep();
         report.moves += moves;
