@@ -43,6 +43,8 @@ constexpr double kSlideCollinearPx = 1e-9;
 // search stops below the smallest step.
 constexpr double kMaxStepPx = 2.0;
 constexpr double kMinStepPx = 1.0 / 16.0;
+// At most one vertex visit per this many pixels and sweep (see visiting_order).
+constexpr double kPixelsPerVisit = 128.0;
 
 enum class Mobility : std::uint8_t { fixed, free, slide };
 
@@ -101,7 +103,11 @@ public:
         std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
             return a.first != b.first ? a.first > b.first : a.second < b.second;
         });
-        const std::size_t keep = static_cast<std::size_t>(std::ceil(fraction_ * ranked.size()));
+        // The share of the vertices, and at most one per kPixelsPerVisit pixels: the search
+        // then costs a bounded share of the stages that are linear in the pixels (LSD, coverage).
+        const double cap = std::floor(width_ * height_ / kPixelsPerVisit);
+        const std::size_t keep = static_cast<std::size_t>(
+            std::min(std::ceil(fraction_ * static_cast<double>(ranked.size())), std::max(1.0, cap)));
         std::vector<std::uint32_t> order;
         for (std::size_t i = 0; i < std::min(keep, ranked.size()); ++i) order.push_back(ranked[i].second);
         return order;
