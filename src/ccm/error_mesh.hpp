@@ -11,7 +11,8 @@
 //   3. merge cheapest first by the Ward cost |A||B|/(|A|+|B|)·|c_A − c_B|² (the exact increase of
 //      RE with mean colours), among the merges the convexity and angle checks of Algorithm 4 allow;
 //      when no such merge remains above the target count, the same in cost order with the paper's
-//      perturbations, then star splits (ccm/merge.hpp), so the minimal count stays reachable.
+//      perturbations, then star splits (ccm/merge.hpp), so the minimal count stays reachable;
+//   4. vertex optimisation: vertices move downhill in RE (optimize_vertices), the guarantees kept.
 //
 // SPDX-License-Identifier: MIT
 #pragma once
