@@ -222,6 +222,7 @@ std::string json_summary(const std::string& path, const PipelineResult& r, const
         j.key("cost_merges").value(static_cast<std::int64_t>(e.cost_merges));
         j.key("perturbed_merges").value(static_cast<std::int64_t>(e.perturbed_merges));
         j.key("star_splits").value(static_cast<std::int64_t>(e.star_splits));
+        j.key("vertex_moves").value(static_cast<std::int64_t>(e.vertex_moves));
         j.key("stuck").value(e.stuck);
         j.key("max_merge_cost").value(cfg.pipeline.error.max_merge_cost);
         j.end_object();
