@@ -11,12 +11,14 @@
 //   3. merge cheapest first by the Ward cost |A||B|/(|A|+|B|)·|c_A − c_B|² (the exact increase of
 //      RE with mean colours), among the merges the convexity and angle checks of Algorithm 4 allow;
 //      when no such merge remains above the target count, the same in cost order with the paper's
-//      perturbations, then star splits (ccm/merge.hpp), so the minimal count stays reachable.
+//      perturbations, then star splits (ccm/merge.hpp), so the minimal count stays reachable;
+//   4. vertex optimisation: vertices move downhill in RE (optimize_vertices), the guarantees kept.
 //
 // SPDX-License-Identifier: MIT
 #pragma once
 
 #include "ccm/core.hpp"
+#include "ccm/coverage.hpp"
 #include "ccm/image.hpp"
 #include "ccm/lsd.hpp"
 #include "ccm/merge.hpp"
@@ -56,6 +58,16 @@ struct ErrorMeshOptions {
     /// differ by less than this (gray levels, 0..255; segment_contrasts) is left out of G, so its
     /// faces are free to go where the error is. 0 (default): every segment is kept.
     double min_contrast = 0.0;
+    /// Vertex optimisation after the merge (docs/error-mesh.md#vertex-optimisation): at most this
+    /// many sweeps over the vertices (fewer when a sweep moves none). 0: vertices stay where the
+    /// merge left them.
+    std::uint32_t vertex_sweeps = 1;
+    /// Candidate positions evaluated per vertex and sweep at most (the effort bound; each costs
+    /// two exact triangle rasterisations per face around the vertex). Must be ≥ 1.
+    std::uint32_t vertex_evaluations = 4;
+    /// Share of the movable vertices visited per sweep: those with the largest predicted gain
+    /// (the derivative of RE times the first step). In (0, 1].
+    double vertex_fraction = 0.5;
 };
 
 /// What the error merge did.
@@ -66,6 +78,14 @@ struct ErrorMergeReport {
     std::size_t star_splits = 0;
     std::size_t refused_by_cost = 0;   ///< merges above max_merge_cost (threshold mode)
     bool stuck = false;                ///< a requested count could not be reached
+    std::size_t vertex_moves = 0;      ///< vertex moves of the vertex optimisation (all counts)
+};
+
+/// What optimize_vertices did.
+struct VertexOptimizationReport {
+    std::size_t sweeps = 0;
+    std::size_t moves = 0;       ///< accepted moves (each lowers RE with mean colours)
+    double max_move_px = 0.0;    ///< largest distance of a vertex from where it started
 };
 
 /// The contrast of each segment (LSD's centre-origin frame, as detect_segments gives them): the
@@ -98,5 +118,20 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
                       const ErrorMeshOptions& options, const std::vector<std::size_t>& counts,
                       std::vector<PolygonMesh>& outs, std::vector<MergeReport>& reports,
                       ErrorMergeReport& error_report);
+
+/// Vertex optimisation (docs/error-mesh.md#vertex-optimisation): moves the vertices of the convex
+/// mesh `mesh` of the width x height image of `moments` to lower RE with mean colours per face:
+/// free vertices (no constrained edge, inside the image) anywhere, a vertex between exactly two
+/// collinear constrained edges (a Steiner point on G, a vertex of the border) along them; other
+/// vertices stay. A move is accepted only when it lowers RE and every corner it changes stays
+/// strictly convex (exact orient2d) with an angle ≥ min(min_angle_deg, its angle before), so the
+/// post-conditions of merge_convex stay true and G stays covered. At most options.vertex_sweeps
+/// sweeps in vertex order, options.vertex_evaluations candidates per vertex and sweep.
+/// Deterministic. Topology (faces, constrained_edges) is unchanged.
+/// Errors: invalid_argument (empty `moments`, bad indices, faces of < 3 vertices, a bound outside
+/// [0, 180)); `mesh` is then unchanged.
+Status optimize_vertices(PolygonMesh& mesh, PolygonMoments& moments, double width, double height,
+                         double min_angle_deg, const ErrorMeshOptions& options,
+                         VertexOptimizationReport& report);
 
 }  // namespace ccm

@@ -17,8 +17,8 @@
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
 #include "merge/merge_internal.hpp"
-#include "merge/moment_raster.hpp"
 
+#include "ccm/coverage.hpp"
 #include "ccm/error_mesh.hpp"
 #include "ccm/image.hpp"
 #include "ccm/predicates.hpp"
@@ -26,10 +26,11 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace ccm::merge_detail {
 
-void Merger::init_error(const std::vector<double>& triangle_moments, MomentRaster& raster) {
+void Merger::init_error(const std::vector<double>& triangle_moments, PolygonMoments& raster) {
     error_mode_ = true;
     raster_ = &raster;
     channels_ = raster.channels();
@@ -216,6 +217,10 @@ Status check_error_options(const ErrorMeshOptions& o) {
     if (!(o.graph_clearance_px >= 0) || !std::isfinite(o.graph_clearance_px))
         return Status::error(StatusCode::invalid_argument,
                              "error merge: graph_clearance_px must be finite and >= 0");
+    if (o.vertex_evaluations < 1)
+        return Status::error(StatusCode::invalid_argument, "error merge: vertex_evaluations must be >= 1");
+    if (!(o.vertex_fraction > 0 && o.vertex_fraction <= 1))
+        return Status::error(StatusCode::invalid_argument, "error merge: vertex_fraction must be in (0, 1]");
     return Status::success();
 }
 
@@ -242,7 +247,7 @@ Status cost_samples(const ImageView& image, std::vector<float>& pixels, std::int
 }
 
 // Σa, Σa·I_c, Σa·I_c² of every triangle, each rasterised exactly once.
-void triangle_moments(const TriMesh& mesh, merge_detail::MomentRaster& raster,
+void triangle_moments(const TriMesh& mesh, PolygonMoments& raster,
                       std::vector<double>& moments) {
     const std::size_t stride = raster.stride();
     moments.assign(mesh.triangles.size() * stride, 0.0);
@@ -251,6 +256,18 @@ void triangle_moments(const TriMesh& mesh, merge_detail::MomentRaster& raster,
         const Vec2 pts[3] = {mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]};
         raster.add(pts, 3, &moments[t * stride]);
     }
+}
+
+// Vertex optimisation of one output mesh (the merger's own state is not touched, so the merge
+// goes on to smaller counts from where it was).
+Status improve_vertices(PolygonMesh& out, PolygonMoments& raster, const ImageView& image,
+                        const MergeOptions& merge_options, const ErrorMeshOptions& options,
+                        ErrorMergeReport& error_report) {
+    VertexOptimizationReport vr;
+    const Status st = optimize_vertices(out, raster, image.width, image.height,
+                                        merge_options.min_angle_deg, options, vr);
+    error_report.vertex_moves += vr.moves;
+    return st;
 }
 
 Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOptions& merge_options,
@@ -283,7 +300,9 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
             return Status::error(StatusCode::invalid_argument,
                                  "error merge: a mesh vertex lies outside the image");
     }
-    merge_detail::MomentRaster raster(pixels, channels, image.width, image.height);
+    PolygonMoments raster;
+    st = raster.reset(std::move(pixels), channels, image.width, image.height);
+    if (!st) return st;
     std::vector<double> moments;
     triangle_moments(mesh, raster, moments);
     merger.init_error(moments, raster);
@@ -300,6 +319,8 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
         outs.resize(1);
         reports.resize(1);
         merger.snapshot(outs[0], reports[0]);
+        st = improve_vertices(outs[0], raster, image, merge_options, options, error_report);
+        if (!st) return st;
         error_report.cost_merges = merger.stats.merges;
         error_report.perturbed_merges = merger.stats.perturb_merges;
         return Status::success();
@@ -334,6 +355,8 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
         }
         if (merger.faces() > target) error_report.stuck = true;
         merger.snapshot(outs[i], reports[i]);
+        st = improve_vertices(outs[i], raster, image, merge_options, options, error_report);
+        if (!st) return st;
     }
     error_report.cost_merges = merger.stats.merges;
     error_report.perturbed_merges = merger.stats.perturb_merges;
