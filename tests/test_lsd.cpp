@@ -21,11 +21,11 @@
 
 namespace {
 
+using ccm::kPi;
 using ccm::LsdOptions;
 using ccm::Segment;
 using ccm::Vec2;
 
-constexpr double kPi = 3.14159265358979323846;
 
 using ccm::testing::SplitMix64;
 

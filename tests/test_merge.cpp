@@ -121,9 +121,7 @@ double min_triangle_angle_deg(const TriMesh& m) {
     for (const auto& t : m.triangles) {
         for (int i = 0; i < 3; ++i) {
             const Vec2 p = m.vertices[t[(i + 2) % 3]], q = m.vertices[t[i]], r = m.vertices[t[(i + 1) % 3]];
-            const Vec2 d1 = p - q, d2 = r - q;
-            best = std::min(best, std::atan2(std::fabs(ccm::cross(d1, d2)), ccm::dot(d1, d2)) * 180.0 /
-                                      3.14159265358979323846);
+            best = std::min(best, ccm::corner_angle(p, q, r) * 180.0 / ccm::kPi);
         }
     }
     return best;
@@ -376,7 +374,7 @@ TEST_CASE("validate_convex_mesh finds broken meshes", "[merge]") {
     SECTION("pentagram winds twice") {
         ccm::PolygonMesh s;
         for (int k = 0; k < 5; ++k) {
-            const double a = 2 * 3.14159265358979323846 * (2 * k) / 5;
+            const double a = 2 * ccm::kPi * (2 * k) / 5;
             s.vertices.push_back({5 + 4 * std::cos(a), 5 + 4 * std::sin(a)});
         }
         s.faces = {{0, 1, 2, 3, 4}};

@@ -22,7 +22,6 @@ using namespace ccm;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 LabelImage make_labels(std::int32_t w, std::int32_t h, std::vector<std::uint32_t> l) {
     LabelImage out;

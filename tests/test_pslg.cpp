@@ -193,7 +193,7 @@ TEST_CASE("pslg: LSD segments are shifted by half a pixel", "[pslg]") {
 TEST_CASE("pslg: joins that would make an angle below phi are refused", "[pslg]") {
     SECTION("a T at a shallow angle is cut short of the bar instead") {
         // The stem meets the bar at 20 degrees; its end stops within epsilon of the bar.
-        const double c = std::cos(20.0 * 3.14159265358979 / 180.0), s = std::sin(20.0 * 3.14159265358979 / 180.0);
+        const double c = std::cos(20.0 * ccm::kPi / 180.0), s = std::sin(20.0 * ccm::kPi / 180.0);
         Built b = run({{Vec2{10, 50}, Vec2{190, 50}}, {Vec2{100 - 60 * c, 49.5 - 60 * s}, Vec2{100, 49.5}}},
                       200, 100);
         REQUIRE_VALID(b);
@@ -217,7 +217,7 @@ TEST_CASE("pslg: joins that would make an angle below phi are refused", "[pslg]"
     SECTION("lower phi allows what the default refuses") {
         PslgOptions o;
         o.min_graph_angle_deg = 15.0;
-        const double c = std::cos(20.0 * 3.14159265358979 / 180.0), s = std::sin(20.0 * 3.14159265358979 / 180.0);
+        const double c = std::cos(20.0 * ccm::kPi / 180.0), s = std::sin(20.0 * ccm::kPi / 180.0);
         Built b = run({{Vec2{10, 50}, Vec2{190, 50}}, {Vec2{100 - 60 * c, 49.5 - 60 * s}, Vec2{100, 49.5}}},
                       200, 100, o);
         REQUIRE_VALID(b);
@@ -465,7 +465,7 @@ TEST_CASE("pslg: vertices keep their clearance from other edges", "[pslg]") {
         o.report_distances = false;
         Built b = run(s, w, h, o);
         REQUIRE_VALID(b);
-        const double bound = o.vertex_clearance_px * std::sin(o.min_graph_angle_deg * 3.14159265358979 / 180.0);
+        const double bound = o.vertex_clearance_px * std::sin(o.min_graph_angle_deg * ccm::kPi / 180.0);
         double worst = 1e300;
         for (std::size_t v = 0; v < b.graph.vertices.size(); ++v) {
             for (const auto& e : b.graph.segments) {

@@ -108,7 +108,7 @@ TEST_CASE("refine: no Steiner points when the mesh is already good", "[refine]")
 TEST_CASE("refine: a small input angle is left alone without ping-pong", "[refine]") {
     ccm::Pslg g;
     // Two segments from the origin at 5 degrees, inside a box.
-    const double a = 5.0 * 3.14159265358979323846 / 180.0;
+    const double a = 5.0 * ccm::kPi / 180.0;
     g.vertices = {{-1, -1}, {60, -1}, {60, 60}, {-1, 60}, {0, 0}, {50, 0}, {50 * std::cos(a), 50 * std::sin(a)}};
     g.segments = {{4, 5}, {4, 6}};
     ccm::TriMesh mesh;

@@ -1,4 +1,5 @@
-// ccm/core.hpp — the vocabulary every stage shares: Vec2, Status, Limits, PolygonMesh.
+// ccm/core.hpp — the vocabulary every stage shares: Vec2, π, polygon area and corner angles,
+// Status, Limits, PolygonMesh, Pslg, Rgb8 and format_double.
 //
 // Frame (every stage but `ccm lsd`'s own text output): pixel (x, y) covers [x, x+1) x [y, y+1),
 // its centre is (x + 0.5, y + 0.5), y grows downwards. A polygon is "positively oriented" when
@@ -9,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -35,6 +37,23 @@ inline bool operator==(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
 inline bool operator!=(Vec2 a, Vec2 b) { return !(a == b); }
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+
+/// π to double precision (one definition for every stage).
+inline constexpr double kPi = 3.14159265358979323846;
+
+/// The angle between u and v in radians, in [0, π]: atan2(|u × v|, u · v), which is accurate at
+/// every angle (acos of the normalised dot product is not, near 0 and π).
+double vector_angle(Vec2 u, Vec2 v);
+
+/// The angle at the corner q of the path p → q → r, in radians, in [0, π].
+double corner_angle(Vec2 p, Vec2 q, Vec2 r);
+
+/// Twice the signed area of the polygon pts[0], ..., pts[n-1]: > 0 when positively oriented (see
+/// the frame above), 0 for n < 3. The shoelace sum is taken as a fan about pts[0],
+/// Σ_i cross(pts[i] - pts[0], pts[i+1] - pts[0]) in this order, which keeps the numbers small
+/// and so the rounding small, and gives the same bits wherever it is used.
+double twice_signed_area(const Vec2* pts, std::size_t n);
+inline double twice_signed_area(const std::vector<Vec2>& pts) { return twice_signed_area(pts.data(), pts.size()); }
 
 /// What went wrong, as a category a program can branch on.
 enum class StatusCode : int {
@@ -93,5 +112,14 @@ struct Pslg {
     std::vector<std::array<std::uint32_t, 2>> segments;
     std::vector<Vec2> holes;
 };
+
+/// An RGB colour for drawings.
+struct Rgb8 {
+    std::uint8_t r = 0, g = 0, b = 0;
+};
+
+/// Shortest round-trip decimal form of `v` ("0.1", "1e+300", "-0"), locale-independent.
+/// NaN → "nan", infinities → "inf" / "-inf" (callers writing JSON use JsonWriter instead).
+std::string format_double(double v);
 
 }  // namespace ccm

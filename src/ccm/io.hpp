@@ -112,18 +112,9 @@ private:
     bool ok_ = true;
 };
 
-/// Shortest round-trip decimal form of `v` ("0.1", "1e+300", "-0"), locale-independent.
-/// NaN → "nan", infinities → "inf" / "-inf" (callers writing JSON use JsonWriter instead).
-std::string format_double(double v);
-
 // ---------------------------------------------------------------------------------------------
 // SVG
 // ---------------------------------------------------------------------------------------------
-
-/// An RGB colour for drawings.
-struct Rgb8 {
-    std::uint8_t r = 0, g = 0, b = 0;
-};
 
 /// A minimal SVG builder. The viewBox is [0, width] x [0, height] in image pixels (y down), so
 /// the drawing lines up with the image at any display size.

@@ -17,7 +17,6 @@ namespace ccm::cli {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::string base64(const std::vector<std::uint8_t>& bytes) {
     static const char* const digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -131,7 +130,7 @@ std::string face_data_json(const ImageView& photo, const PipelineResult& r) {
         for (std::size_t k = 0; k < f.size(); ++k) {
             const Vec2 v = m.vertices[f[k]];
             const Vec2 a = m.vertices[f[(k + f.size() - 1) % f.size()]] - v, b = m.vertices[f[(k + 1) % f.size()]] - v;
-            angles += (k ? "," : "") + num(std::atan2(std::fabs(cross(a, b)), dot(a, b)) * 180.0 / kPi, 10.0);
+            angles += (k ? "," : "") + num(vector_angle(a, b) * 180.0 / kPi, 10.0);
         }
         out += (j ? ",[" : "[") + num(r.fit.face_areas[j], 100.0) + ",\"" + hex_colour(r.fit, j) + "\",[" + angles +
                "]," + num(rms[j], 100.0) + "]";

@@ -4,7 +4,7 @@
 
 #include "cli/run_curve.hpp"
 
-#include "ccm/io.hpp"
+#include "ccm/core.hpp"
 
 #include <algorithm>
 #include <cmath>

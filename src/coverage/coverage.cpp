@@ -6,7 +6,7 @@
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
 #include "ccm/coverage.hpp"
-#include "ccm/io.hpp"
+#include "ccm/core.hpp"
 
 #include "ccm/predicates.hpp"
 #include "coverage/coverage_internal.hpp"
@@ -99,10 +99,7 @@ Status check_face(const PolygonMesh& mesh, std::size_t j, std::int32_t width, st
     for (std::size_t i = 1; i + 1 < pts.size() && collinear; ++i)
         collinear = orient2d(pts[0], pts[i], pts[i + 1]) == 0;
     if (collinear) return bad(name + " has zero area (all its vertices are collinear)");
-    // Shoelace about the first vertex (small numbers, small rounding).
-    double twice_area = 0;
-    for (std::size_t i = 1; i + 1 < pts.size(); ++i)
-        twice_area += cross(pts[i] - pts[0], pts[i + 1] - pts[0]);
+    const double twice_area = twice_signed_area(pts);
     if (!(twice_area > 0))
         return bad(name + " is negatively oriented (shoelace area " + num(twice_area / 2) +
                    "); faces must list their vertices with positive area in image coordinates");
@@ -338,9 +335,7 @@ Status polygon_pixel_areas(const std::vector<Vec2>& polygon, std::int32_t width,
     clip([h](Vec2 p) { return p.y <= h; },
          [h](Vec2 p, Vec2 q) { return Vec2{p.x + (h - p.y) * (q.x - p.x) / (q.y - p.y), h}; });
     if (a.size() < 3) return Status::success();
-    double twice_area = 0;
-    for (std::size_t i = 1; i + 1 < a.size(); ++i) twice_area += cross(a[i] - a[0], a[i + 1] - a[0]);
-    const double sign = twice_area < 0 ? -1.0 : 1.0;
+    const double sign = twice_signed_area(a) < 0 ? -1.0 : 1.0;
     raster::Scratch scratch;
     std::vector<raster::Cell> cells;
     std::vector<raster::Run> runs;

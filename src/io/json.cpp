@@ -1,6 +1,6 @@
-// io/json.cpp — JsonWriter and format_double (ccm/io.hpp, "JSON"): RFC 8259 text, escaping per
-// its section 7, numbers by std::to_chars (shortest representation that reads back to the same
-// double, never influenced by the C locale).
+// io/json.cpp — JsonWriter (ccm/io.hpp, "JSON"): RFC 8259 text, escaping per its section 7,
+// numbers by std::to_chars (shortest representation that reads back to the same double, never
+// influenced by the C locale; format_double in core/format.cpp).
 // SPDX-License-Identifier: MIT
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
@@ -41,13 +41,6 @@ void append_escaped(std::string& out, const std::string& text) {
 
 }  // namespace
 
-std::string format_double(double v) {
-    if (std::isnan(v)) return "nan";
-    if (std::isinf(v)) return v < 0 ? "-inf" : "inf";
-    char buffer[64];
-    const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, r.ptr);  // 64 bytes always suffice for the shortest form
-}
 
 void JsonWriter::before_value() {
     if (stack_.empty()) {

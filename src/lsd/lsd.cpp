@@ -7,7 +7,7 @@
 
 #include "lsd/lsd_internal.hpp"
 
-#include "ccm/io.hpp"
+#include "ccm/core.hpp"
 
 #include <cmath>
 #include <string>

@@ -27,7 +27,6 @@ namespace lsd {
 /// outside [-pi, pi] so that the alignment test rejects it without a separate comparison.
 inline constexpr double kNotDef = -1024.0;
 
-inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kTwoPi = 6.28318530717958647692;
 inline constexpr double kThreeHalvesPi = 4.71238898038468985769;
 inline constexpr double kLn10 = 2.30258509299404568402;

@@ -20,12 +20,6 @@ namespace ccm::merge_detail {
 // Geometry helpers
 // ---------------------------------------------------------------------------------------------
 
-double corner_angle(Vec2 p, Vec2 q, Vec2 r) {
-    const Vec2 d1 = p - q;
-    const Vec2 d2 = r - q;
-    return std::atan2(std::fabs(cross(d1, d2)), dot(d1, d2));
-}
-
 bool winds_once(const std::vector<Vec2>& pts) {
     // With every turn a strict left turn the direction of the edges rotates monotonically, by
     // 2π times the winding number in total; dy changes sign twice per turn of 2π. Comparisons of
@@ -386,7 +380,7 @@ Status merge_convex(const TriMesh& mesh, const MergeOptions& options, PolygonMes
     out = PolygonMesh{};
     report = MergeReport{};
     if (Status valid = merge_detail::check_merge_options(options); !valid) return valid;
-    const double bound_rad = options.min_angle_deg * (3.14159265358979323846 / 180.0);
+    const double bound_rad = options.min_angle_deg * (kPi / 180.0);
     merge_detail::Merger merger(options, bound_rad);
     Status st = merger.build(mesh);
     if (!st) return st;

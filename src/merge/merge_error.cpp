@@ -272,7 +272,7 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
     std::int32_t channels = 1;
     st = cost_samples(image, pixels, channels);
     if (!st) return st;
-    const double bound_rad = merge_options.min_angle_deg * (3.14159265358979323846 / 180.0);
+    const double bound_rad = merge_options.min_angle_deg * (kPi / 180.0);
     merge_detail::Merger merger(merge_options, bound_rad);
     st = merger.build(mesh);
     if (!st) return st;

@@ -224,8 +224,6 @@ private:
 /// The range checks of merge_convex's options (invalid_argument naming the option).
 Status check_merge_options(const MergeOptions& options);
 
-/// Interior angle (radians, in [0, π]) of the corner p-q-r, from atan2 of cross and dot.
-double corner_angle(Vec2 p, Vec2 q, Vec2 r);
 /// Exact test that a closed polygon whose every corner is a strict left turn winds once (is
 /// simple and convex): the sign of dy along its edges changes exactly twice, cyclically.
 bool winds_once(const std::vector<Vec2>& pts);

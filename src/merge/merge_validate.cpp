@@ -27,7 +27,6 @@ constexpr double kRelativeAreaTolerance = 1e-9;
 // A graph edge is covered when a chain of mesh edges runs along it within this distance (pixels):
 // Steiner points the refinement put on a segment are rounded constructions, off by a few ulps.
 constexpr double kCoverageTolerancePx = 1e-6;
-constexpr double kPi = 3.14159265358979323846;
 
 struct Problem {
     ConvexMeshReport& r;
@@ -146,7 +145,7 @@ double min_face_angle_deg(const PolygonMesh& mesh) {
     for (const auto& f : mesh.faces) {
         const std::size_t n = f.size();
         for (std::size_t i = 0; i < n; ++i) {
-            best = std::min(best, merge_detail::corner_angle(mesh.vertices[f[(i + n - 1) % n]],
+            best = std::min(best, corner_angle(mesh.vertices[f[(i + n - 1) % n]],
                                                              mesh.vertices[f[i]],
                                                              mesh.vertices[f[(i + 1) % n]]));
         }
@@ -193,7 +192,7 @@ ConvexMeshReport validate_convex_mesh(const PolygonMesh& mesh, double width, dou
         for (std::size_t i = 0; i < n; ++i) {
             const Vec2 p = pts[(i + n - 1) % n], q = pts[i], s = pts[(i + 1) % n];
             if (!(orient2d(p, q, s) > 0)) convex = false;
-            const double ang = merge_detail::corner_angle(p, q, s) * (180.0 / kPi);
+            const double ang = corner_angle(p, q, s) * (180.0 / kPi);
             min_angle = std::min(min_angle, ang);
             if (ang < min_angle_deg - kAngleAllowanceDeg) {
                 ++r.small_angles;
@@ -206,9 +205,7 @@ ConvexMeshReport validate_convex_mesh(const PolygonMesh& mesh, double width, dou
             ++r.non_convex_faces;
             pr.note("face " + std::to_string(f) + " is not simple and strictly convex", f);
         }
-        double a2 = 0.0;
-        for (std::size_t i = 0; i < n; ++i) a2 += cross(pts[i], pts[(i + 1) % n]);
-        area += 0.5 * a2;
+        area += 0.5 * twice_signed_area(pts);
         for (std::size_t i = 0; i < n; ++i) directed.emplace_back(face[i], face[(i + 1) % n]);
     }
     r.min_angle_deg = mesh.faces.empty() ? 0.0 : min_angle;

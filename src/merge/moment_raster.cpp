@@ -28,9 +28,7 @@ MomentRaster::MomentRaster(const std::vector<float>& pixels, std::int32_t channe
 
 void MomentRaster::add(const Vec2* pts, std::size_t n, double* m) {
     if (n < 3) return;
-    double twice_area = 0;
-    for (std::size_t i = 1; i + 1 < n; ++i) twice_area += cross(pts[i] - pts[0], pts[i + 1] - pts[0]);
-    const double sign = twice_area < 0 ? -1.0 : 1.0;
+    const double sign = twice_signed_area(pts, n) < 0 ? -1.0 : 1.0;
     cells_.clear();
     runs_.clear();
     raster::rasterize_polygon(pts, n, scratch_, cells_, runs_);

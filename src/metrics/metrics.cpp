@@ -6,7 +6,7 @@
 #include "ccm/metrics.hpp"
 
 #include "ccm/colors.hpp"
-#include "ccm/render.hpp"
+#include "ccm/render.hpp"  // compute_labels
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +19,6 @@ namespace ccm {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Status invalid(std::string message) { return Status::error(StatusCode::invalid_argument, std::move(message)); }
 

@@ -297,7 +297,5 @@ Vec2 line_intersection(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 
 double acute_angle(Vec2 u, Vec2 v) { return std::atan2(std::fabs(cross(u, v)), std::fabs(dot(u, v))); }
 
-double ray_angle(Vec2 u, Vec2 v) { return std::atan2(std::fabs(cross(u, v)), dot(u, v)); }
-
 }  // namespace pslg_detail
 }  // namespace ccm

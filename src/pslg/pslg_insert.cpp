@@ -16,7 +16,6 @@ namespace ccm {
 namespace pslg_detail {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 // Rounding allowance when comparing arclengths computed along different routes (px).
 constexpr double kTinyPx = 1e-9;
 
@@ -148,7 +147,7 @@ void Inserter::output(Pslg& graph) const {
 
 bool Inserter::angles_ok_at(std::uint32_t w, Vec2 dir) const {
     for (std::uint32_t e : inc_[w]) {
-        if (ray_angle(dir, pos_[other(e, w)] - pos_[w]) < phi_) return false;
+        if (vector_angle(dir, pos_[other(e, w)] - pos_[w]) < phi_) return false;
     }
     return true;
 }
@@ -231,7 +230,7 @@ Inserter::EndPlan Inserter::plan_ell(Vec2 end, Vec2 dir, Vec2 far) {
         const double sv = dot(p - pv, dv);
         if (se < 0.0 || se > eps_ || sv < 0.0 || sv > eps_) continue;
         if (p.x < delta_ || p.y < delta_ || p.x > width_ - delta_ || p.y > height_ - delta_) continue;
-        if (ray_angle(pu - p, far - p) < phi_) continue;
+        if (vector_angle(pu - p, far - p) < phi_) continue;
         if (!extension_clear(v, pv, p)) continue;
         best = d;
         plan.kind = EndKind::ell;
@@ -312,7 +311,7 @@ bool Inserter::place(Attempt& at) {
             const double th = acute_angle(away, b - a);
             ok = th >= phi_ && length(here - a) * std::sin(th) >= delta_ && length(here - b) * std::sin(th) >= delta_;
         } else if (p.kind == EndKind::ell) {
-            ok = ray_angle(away, pos_[other(p.edge, p.vertex)] - here) >= phi_;
+            ok = vector_angle(away, pos_[other(p.edge, p.vertex)] - here) >= phi_;
         } else if (p.kind == EndKind::vertex) {
             ok = angles_ok_at(p.vertex, away);
         }

@@ -96,9 +96,6 @@ bool clip_or_ignore(Vec2& a, Vec2& b, int width, int height, const PslgOptions& 
 /// Acute angle in radians between the directions u and v, in [0, pi/2].
 double acute_angle(Vec2 u, Vec2 v);
 
-/// Angle in radians between the rays of directions u and v, in [0, pi].
-double ray_angle(Vec2 u, Vec2 v);
-
 /// The graph G being built and the insertion of one segment into it (pslg_insert.cpp). G only
 /// grows: edges are split at a point on them, or extended along their own line at a dangling
 /// end; nothing is ever removed or shortened.

@@ -18,7 +18,6 @@ namespace ccm {
 namespace pslg_detail {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kAngleTolRad = 1e-9;
 constexpr double kDistTolPx = 1e-6;
 constexpr std::size_t kMaxProblems = 20;

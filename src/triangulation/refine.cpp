@@ -36,7 +36,6 @@ using mesh_detail::next3;
 using mesh_detail::prev3;
 using mesh_detail::Work;
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct BadTriangle {
     double key;  // squared shortest edge: shortest first (bucketed, see BucketQueue)

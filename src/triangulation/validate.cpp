@@ -30,7 +30,7 @@ std::array<double, 3> triangle_angles_deg(const TriMesh& mesh, std::size_t t) {
     for (int k = 0; k < 3; ++k) {
         const Vec2 p = mesh.vertices[v[k]], a = mesh.vertices[v[next3(k)]], b = mesh.vertices[v[prev3(k)]];
         const Vec2 u = a - p, w = b - p;
-        out[k] = std::atan2(std::fabs(cross(u, w)), dot(u, w)) * (180.0 / 3.14159265358979323846);
+        out[k] = vector_angle(u, w) * (180.0 / kPi);
     }
     return out;
 }

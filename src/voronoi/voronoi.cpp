@@ -153,7 +153,7 @@ Status consolidate_segments(const std::vector<Segment>& segments, const VoronoiO
         else ++report.short_segments;
     }
     // Longest first, each segment absorbs the later ones it meets, again while it grows.
-    const double cos_max = std::cos(options.merge_angle_deg * 3.14159265358979323846 / 180.0);
+    const double cos_max = std::cos(options.merge_angle_deg * kPi / 180.0);
     std::vector<bool> alive(work.size(), true);
     for (std::size_t i = 0; i < work.size(); ++i) {
         if (!alive[i]) continue;

@@ -7,6 +7,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "ccm/core.hpp"
+
 #include <cmath>
 #include <cstdint>
 
@@ -47,7 +49,7 @@ struct SplitMix64 {
     double gaussian() {
         const double u1 = 1.0 - uniform();
         const double u2 = uniform();
-        return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
+        return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * ccm::kPi * u2);
     }
 };
 
