@@ -89,7 +89,7 @@ TEST_CASE("ccm: every stage's guarantees on 2,000 random segment soups", "[ccm]"
         ccm::ValidateOptions tri_validate;
         tri_validate.expected_area_px2 = double(w) * h;
         const ccm::TriangulationReport tri_check = ccm::validate_triangulation(tri, tri_validate);
-        INFO(tri_check.first_problem);
+        INFO(tri_check.first_problem());
         REQUIRE(tri_check.ok());
 
         ccm::PolygonMesh mesh;
@@ -100,8 +100,8 @@ TEST_CASE("ccm: every stage's guarantees on 2,000 random segment soups", "[ccm]"
         const bool bound_holds = refined.ok() && refine_report.triangles_below_bound == 0;
         const ccm::ConvexMeshReport mesh_check =
             ccm::validate_convex_mesh(mesh, w, h, &graph, bound_holds ? kBound : 0.0);
-        INFO(mesh_check.message);
-        REQUIRE(mesh_check.ok);
+        INFO(mesh_check.first_problem());
+        REQUIRE(mesh_check.ok());
         if (bound_holds) {
             CHECK(mesh_check.min_angle_deg >= kBound);
             ++checked_angles;

@@ -129,7 +129,7 @@ TEST_CASE("error mesh: seeded random images keep every guarantee and beat the pa
         const ccm::Status st = ccm::run_pipeline(img.view(), error_options({target}), e);
         INFO("trial " << trial << ": " << st.message);
         REQUIRE(st.ok());
-        REQUIRE(e.validation.ok);
+        REQUIRE(e.validation.ok());
         if (e.polygons.faces.size() == target) ++reached;
         // The same count for both objectives: faithful stopped at `target` too.
         faithful.merge.target_faces = target;
@@ -182,7 +182,7 @@ TEST_CASE("error mesh: hostile counts and options", "[error_mesh]") {
         const ccm::Status st = ccm::run_pipeline(img.view(), opt, r);
         INFO("N = " << n << ": " << st.message);
         REQUIRE(st.ok());
-        CHECK(r.validation.ok);
+        CHECK(r.validation.ok());
         if (n == 1) CHECK(r.error_report.stuck == (r.polygons.faces.size() > 1));
         if (n > 1000) CHECK(r.polygons.faces.size() == r.triangles.triangles.size());
     }

@@ -38,7 +38,7 @@ void require_result_or_clear_status(const ccm::Image& img, const ccm::PipelineOp
     INFO(img.width << "x" << img.height << ": " << s.message);
     CHECK(s.code != ccm::StatusCode::internal_error);
     if (s.ok()) {
-        CHECK(r.validation.ok);
+        CHECK(r.validation.ok());
         CHECK(std::isfinite(r.nrms));
         CHECK(!r.polygons.faces.empty());
     } else {

@@ -152,7 +152,7 @@ TEST_CASE("two triangles merge into a square", "[merge]") {
     CHECK(rep.merges == 1);
     CHECK(out.constrained_edges.size() == 4);
     const auto v = ccm::validate_convex_mesh(out, 2, 2, nullptr, 45.0);
-    CHECK(v.ok);
+    CHECK(v.ok());
     CHECK(v.min_angle_deg == Approx(90.0));
 }
 
@@ -182,14 +182,14 @@ TEST_CASE("a fan does not merge past convexity without perturbation", "[merge]")
     ccm::MergeReport rep;
     REQUIRE(ccm::merge_convex(m, opt, out, rep).ok());
     CHECK(out.faces.size() == 4);
-    CHECK(ccm::validate_convex_mesh(out, 2, 2, nullptr, 45.0).ok);
+    CHECK(ccm::validate_convex_mesh(out, 2, 2, nullptr, 45.0).ok());
 
     opt.perturb = true;
     REQUIRE(ccm::merge_convex(m, opt, out, rep).ok());
     CHECK(out.faces.size() == 1);
     CHECK(out.vertices.size() == 4);
     CHECK(rep.max_move_px <= opt.perturb_distance_px);
-    CHECK(ccm::validate_convex_mesh(out, 2, 2, nullptr, 45.0).ok);
+    CHECK(ccm::validate_convex_mesh(out, 2, 2, nullptr, 45.0).ok());
 
     // With the centre on a constrained diagonal it may only be nudged by a rounding-sized step
     // (collinear_tolerance_px) across the diagonal, which lets one side merge; then it is a
@@ -203,7 +203,7 @@ TEST_CASE("a fan does not merge past convexity without perturbation", "[merge]")
     REQUIRE(ccm::merge_convex(m, opt, out, rep).ok());
     CHECK(out.faces.size() == 4);
     CHECK(rep.moved_vertices == 0);
-    CHECK(ccm::validate_convex_mesh(out, 2, 2, nullptr, 45.0).ok);
+    CHECK(ccm::validate_convex_mesh(out, 2, 2, nullptr, 45.0).ok());
 }
 
 TEST_CASE("a straight degree-2 vertex on the border is removed", "[merge]") {
@@ -218,7 +218,7 @@ TEST_CASE("a straight degree-2 vertex on the border is removed", "[merge]") {
     ccm::MergeReport rep;
     REQUIRE(ccm::merge_convex(m, {}, out, rep).ok());
     const auto v = ccm::validate_convex_mesh(out, 2, 2, nullptr, 20.0);
-    CHECK(v.ok);
+    CHECK(v.ok());
     CHECK(out.faces.size() == 1);
     CHECK(out.vertices.size() == 4);
     CHECK(rep.removed_straight >= 1);
@@ -247,8 +247,8 @@ TEST_CASE("a rounded Steiner point on a graph edge goes, the edge stays", "[merg
         g.vertices = m.vertices;
         g.segments = {{4, 6}, {6, 5}};
         const auto v = ccm::validate_convex_mesh(out, 4, 4, &g, 10.0);
-        INFO(v.message);
-        CHECK(v.ok);
+        INFO(v.first_problem());
+        CHECK(v.ok());
     }
     CHECK(off_line > 20);  // the test does exercise the rounding case
 }
@@ -279,8 +279,8 @@ TEST_CASE("a strip between two graph lines with rounded Steiner points merges to
         g.vertices = m.vertices;
         g.segments = {{4, 8}, {8, 5}, {6, 9}, {9, 7}};
         const auto v = ccm::validate_convex_mesh(out, 4, 4, &g, 5.0);
-        INFO(v.message);
-        CHECK(v.ok);
+        INFO(v.first_problem());
+        CHECK(v.ok());
     }
     CHECK(both_off > 20);
 }
@@ -300,8 +300,8 @@ TEST_CASE("merge property: random jittered grids", "[merge]") {
             REQUIRE(ccm::merge_convex(r.mesh, opt, out, rep).ok());
             const auto v = ccm::validate_convex_mesh(out, r.width, r.height, &r.graph,
                                                      std::min(opt.min_angle_deg, tri_min));
-            INFO("seed " << seed << " perturb " << perturb << ": " << v.message);
-            REQUIRE(v.ok);
+            INFO("seed " << seed << " perturb " << perturb << ": " << v.first_problem());
+            REQUIRE(v.ok());
             CHECK(v.area_sum == Approx(r.width * r.height));
             CHECK(rep.faces == out.faces.size());
             CHECK(rep.faces < r.mesh.triangles.size());
@@ -335,7 +335,7 @@ TEST_CASE("merge stops at a target face count", "[merge]") {
         REQUIRE(ccm::merge_convex(r.mesh, opt, out, rep).ok());
         CHECK(out.faces.size() == target);
         CHECK(rep.target_reached);
-        CHECK(ccm::validate_convex_mesh(out, r.width, r.height, &r.graph, 0.0).ok);
+        CHECK(ccm::validate_convex_mesh(out, r.width, r.height, &r.graph, 0.0).ok());
     }
     opt.target_faces = 1;  // unreachable: merge as far as possible and say so
     REQUIRE(ccm::merge_convex(r.mesh, opt, out, rep).ok());
@@ -347,11 +347,11 @@ TEST_CASE("validate_convex_mesh finds broken meshes", "[merge]") {
     ccm::PolygonMesh m;
     m.vertices = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 1}};
     m.faces = {{0, 1, 2, 3}};
-    CHECK(ccm::validate_convex_mesh(m, 2, 2, nullptr, 20).ok);
+    CHECK(ccm::validate_convex_mesh(m, 2, 2, nullptr, 20).ok());
     SECTION("reversed face") {
         m.faces = {{3, 2, 1, 0}};
         const auto v = ccm::validate_convex_mesh(m, 2, 2, nullptr, 20);
-        CHECK_FALSE(v.ok);
+        CHECK_FALSE(v.ok());
         CHECK(v.non_convex_faces == 1);
     }
     SECTION("straight vertex is not strictly convex") {
@@ -388,7 +388,7 @@ TEST_CASE("validate_convex_mesh finds broken meshes", "[merge]") {
         CHECK(v.small_angles == 4);
         CHECK(v.uncovered_graph_edges == 1);
         m.faces = {{0, 1, 2}, {0, 2, 3}};
-        CHECK(ccm::validate_convex_mesh(m, 2, 2, &g, 20).ok);
+        CHECK(ccm::validate_convex_mesh(m, 2, 2, &g, 20).ok());
     }
     SECTION("bad indices and outside vertices") {
         m.faces = {{0, 1, 9}};

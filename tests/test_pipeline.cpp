@@ -74,7 +74,7 @@ TEST_CASE("pipeline: two rectangles give a handful of faces along their edges", 
     const ccm::Status st = ccm::run_pipeline(img.view(), checked(), r);
     INFO(st.message);
     REQUIRE(st.ok());
-    CHECK(r.validation.ok);
+    CHECK(r.validation.ok());
     CHECK(r.segments.size() >= 8);
     CHECK(r.polygons.faces.size() >= 3);
     CHECK(r.polygons.faces.size() <= 60);
@@ -100,7 +100,7 @@ TEST_CASE("pipeline: a flat image gives the minimal mesh of the rectangle", "[pi
         CHECK(r.segments.empty());
         CHECK(r.polygons.faces.size() == 1);
         CHECK(r.polygons.vertices.size() == 4);
-        CHECK(r.validation.ok);
+        CHECK(r.validation.ok());
         CHECK(r.nrms == Approx(0.0).margin(1e-9));
         REQUIRE(r.fit.colors.size() == 1);
         CHECK(r.fit.colors[0] == Approx(128.0));
@@ -123,7 +123,7 @@ TEST_CASE("pipeline: bit-identical on two runs, colour input", "[pipeline]") {
     ccm::PipelineResult a, b;
     REQUIRE(ccm::run_pipeline(img.view(), checked(), a).ok());
     REQUIRE(ccm::run_pipeline(img.view(), checked(), b).ok());
-    CHECK(a.validation.ok);
+    CHECK(a.validation.ok());
     REQUIRE(a.polygons.vertices.size() == b.polygons.vertices.size());
     for (std::size_t i = 0; i < a.polygons.vertices.size(); ++i) CHECK(a.polygons.vertices[i] == b.polygons.vertices[i]);
     CHECK(a.polygons.faces == b.polygons.faces);
@@ -142,7 +142,7 @@ TEST_CASE("pipeline: seeded noise stays within limits and keeps the guarantees",
     const ccm::Status st = ccm::run_pipeline(img.view(), checked(), r);
     INFO(st.message);
     REQUIRE(st.ok());
-    CHECK(r.validation.ok);
+    CHECK(r.validation.ok());
     CHECK(r.polygons.faces.size() >= 1);
 
     // Noise with structure: many short segments (random bars).
@@ -154,7 +154,7 @@ TEST_CASE("pipeline: seeded noise stays within limits and keeps the guarantees",
                   static_cast<std::uint8_t>(rng.next() >> 56));
     }
     REQUIRE(ccm::run_pipeline(bars.view(), checked(), r).ok());
-    CHECK(r.validation.ok);
+    CHECK(r.validation.ok());
     CHECK(r.segments.size() > 50);
 
     // More segments than the limits allow: a clear error naming the stage, no partial result.
@@ -194,7 +194,7 @@ TEST_CASE("pipeline: merging can stop at a target face count", "[pipeline]") {
     ccm::PipelineResult r;
     REQUIRE(ccm::run_pipeline(img.view(), opt, r).ok());
     CHECK(r.polygons.faces.size() == opt.merge.target_faces);
-    CHECK(r.validation.ok);
+    CHECK(r.validation.ok());
     CHECK(r.nrms <= full.nrms + 1e-9);
 }
 

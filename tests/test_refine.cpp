@@ -65,7 +65,7 @@ TEST_CASE("refine: a square reaches the angle bound and the area bound", "[refin
         ccm::ValidateOptions vo;
         vo.expected_area_px2 = 100.0;
         const auto vr = ccm::validate_triangulation(mesh, vo);
-        INFO(vr.first_problem);
+        INFO(vr.first_problem());
         CHECK(vr.ok());
         CHECK(rep.triangles_below_bound == 0);
         CHECK(rep.min_angle_deg >= angle);
@@ -136,7 +136,7 @@ TEST_CASE("refine: the budget stops refinement with a valid mesh", "[refine]") {
     CHECK(rep.steiner_points == 50);
     CHECK(rep.triangles_below_bound > 0);
     const auto vr = ccm::validate_triangulation(mesh);
-    INFO(vr.first_problem);
+    INFO(vr.first_problem());
     CHECK(vr.ok());
 }
 
@@ -206,7 +206,7 @@ TEST_CASE("refine: 10,000 random unclean PSLGs refine to valid meshes within bud
         if (!st) ++exhausted;
         steiner += rep.steiner_points;
         const auto vr = ccm::validate_triangulation(mesh);
-        INFO(vr.first_problem);
+        INFO(vr.first_problem());
         REQUIRE(vr.ok());
         if (st.ok()) REQUIRE(rep.triangles_below_bound_not_at_small_input_angle == 0);
         if (rep.triangles_below_bound) ++with_small_angles;
@@ -233,7 +233,7 @@ TEST_CASE("refine: a square with a hole keeps its hole and area", "[refine]") {
     ccm::ValidateOptions vo;
     vo.expected_area_px2 = 96.0;
     const auto vr = ccm::validate_triangulation(mesh, vo);
-    INFO(vr.first_problem);
+    INFO(vr.first_problem());
     CHECK(vr.ok());
     CHECK(rep.min_angle_deg >= 30.0);
     CHECK(rep.triangles_below_bound == 0);

@@ -117,7 +117,7 @@ TEST_CASE("triangulate: unit square", "[triangulation]") {
     ccm::ValidateOptions vo;
     vo.expected_area_px2 = 1.0;
     const auto vr = ccm::validate_triangulation(mesh, vo);
-    INFO(vr.first_problem);
+    INFO(vr.first_problem());
     CHECK(vr.ok());
     CHECK(vr.boundary_edges == 4);
     CHECK(vr.constrained_edges == 4);
@@ -135,7 +135,7 @@ TEST_CASE("triangulate: square with a square hole", "[triangulation]") {
     ccm::ValidateOptions vo;
     vo.expected_area_px2 = 96.0;
     const auto vr = ccm::validate_triangulation(mesh, vo);
-    INFO(vr.first_problem);
+    INFO(vr.first_problem());
     CHECK(vr.ok());
     CHECK(mesh.triangles.size() == 8);  // an annulus of 8 vertices: V - 2 + 2·holes... = 8
     CHECK(rep.removed_hole_triangles == 2);
@@ -170,7 +170,7 @@ TEST_CASE("triangulate: crossing segments, overlaps, duplicates and zero-length 
     CHECK(rep.merged_overlaps >= 1);  // 0-5 overlaps 4-5 and part of 0-2
     CHECK(rep.vertex_map[6] == 0);
     const auto vr = ccm::validate_triangulation(mesh);
-    INFO(vr.first_problem);
+    INFO(vr.first_problem());
     CHECK(vr.ok());
     REQUIRE(mesh.vertices.size() == 7);  // 6 distinct + the crossing at (2, 2)
     CHECK(mesh.vertices[6].x == 2.0);
@@ -191,7 +191,7 @@ TEST_CASE("triangulate: enclosed_by_segments removes the exterior of a concave p
     ccm::ValidateOptions vo;
     vo.expected_area_px2 = 16.0 - 0.5 * 4 * 3;
     const auto vr = ccm::validate_triangulation(mesh, vo);
-    INFO(vr.first_problem);
+    INFO(vr.first_problem());
     CHECK(vr.ok());
     CHECK(mesh.triangles.size() == 3);
 }
@@ -276,7 +276,7 @@ TEST_CASE("triangulate: 10,000 random unclean PSLGs all validate and keep their 
         vo.expected_area_px2 = hull_area(g.vertices);
         vo.relative_area_tolerance = 1e-9;
         const auto vr = ccm::validate_triangulation(mesh, vo);
-        INFO("seed " << seed << ": " << vr.first_problem);
+        INFO("seed " << seed << ": " << vr.first_problem());
         REQUIRE(vr.ok());
         // Every triangle vertex pair on a segment: check coverage for a sample of segments.
         if (seed % 10 == 0)
@@ -308,7 +308,7 @@ TEST_CASE("triangulate: 10,000 random unclean PSLGs all validate and keep their 
         }
         removed += rep.removed_hole_triangles;
         const auto vr = ccm::validate_triangulation(mesh);
-        INFO("seed " << seed << ": " << vr.first_problem);
+        INFO("seed " << seed << ": " << vr.first_problem());
         REQUIRE(vr.ok());
     }
     CHECK(removed > 1000);

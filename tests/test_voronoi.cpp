@@ -102,8 +102,8 @@ std::map<std::uint32_t, PairEdges> pair_edges(const PolygonMesh& m, const Vorono
 
 void require_valid_partition(const PolygonMesh& m, const VoronoiResult& r, int w, int h) {
     const ccm::ConvexMeshReport rep = ccm::validate_convex_mesh(m, w, h, nullptr, 0.0);
-    INFO(rep.message);
-    REQUIRE(rep.ok);
+    INFO(rep.first_problem());
+    REQUIRE(rep.ok());
     REQUIRE(rep.area_sum == Approx(static_cast<double>(w) * h).epsilon(1e-12));
     REQUIRE(m.faces.size() == r.centres.size());
     for (std::size_t f = 0; f < m.faces.size(); ++f) REQUIRE(inside_face(m, f, r.centres[f].position));
@@ -151,7 +151,7 @@ TEST_CASE("voronoi: a square lattice of centres gives square cells (cocircular v
     REQUIRE(m.vertices.size() == 7 * 6);  // the grid lines' crossings, the border included
     REQUIRE(merged > 0);
     for (const auto& f : m.faces) REQUIRE(f.size() == 4);
-    REQUIRE(ccm::validate_convex_mesh(m, 24, 20, nullptr, 89.999).ok);
+    REQUIRE(ccm::validate_convex_mesh(m, 24, 20, nullptr, 89.999).ok());
 }
 
 TEST_CASE("voronoi: random segment soups give convex cells tiling the image, nearest-centre cells", "[voronoi]") {
@@ -315,7 +315,7 @@ TEST_CASE("voronoi: hostile and degenerate input", "[voronoi]") {
         REQUIRE(st.code == ccm::StatusCode::invalid_argument);
         REQUIRE(st.message.find("equals") != std::string::npos);
         REQUIRE(ccm::voronoi_mesh({{5, 5}, {5 + 1e-9, 5}, {9, 7}}, 20, 20, o, m, merged));
-        REQUIRE(ccm::validate_convex_mesh(m, 20, 20, nullptr, 0.0).ok);
+        REQUIRE(ccm::validate_convex_mesh(m, 20, 20, nullptr, 0.0).ok());
         REQUIRE(m.faces.size() == 3);
     }
     SECTION("one centre: the rectangle") {
@@ -327,7 +327,7 @@ TEST_CASE("voronoi: hostile and degenerate input", "[voronoi]") {
     SECTION("collinear centres: parallel strips") {
         std::size_t merged = 0;
         REQUIRE(ccm::voronoi_mesh({{1, 5}, {3, 5}, {5, 5}, {7, 5}}, 8, 10, o, m, merged));
-        REQUIRE(ccm::validate_convex_mesh(m, 8, 10, nullptr, 0.0).ok);
+        REQUIRE(ccm::validate_convex_mesh(m, 8, 10, nullptr, 0.0).ok());
         for (const auto& f : m.faces) REQUIRE(f.size() == 4);
     }
     SECTION("errors") {
@@ -366,7 +366,7 @@ TEST_CASE("voronoi: run_pipeline --method voronoi fills the partition, coverage 
     REQUIRE(!res.segments.empty());
     REQUIRE(res.voronoi.report.anchored_segments > 0);
     REQUIRE(res.polygons.faces.size() == 60);
-    REQUIRE(res.validation.ok);
+    REQUIRE(res.validation.ok());
     REQUIRE(res.graph.vertices.empty());
     REQUIRE(res.triangles.triangles.empty());
     REQUIRE(res.fit.colors.size() == 60);

@@ -60,7 +60,10 @@ enum class StatusCode : int {
     ok = 0,
     invalid_argument,  ///< the caller broke a documented precondition (NaN, negative size, ...)
     limit_exceeded,    ///< the input is larger than `Limits` allow
-    budget_exhausted,  ///< a bounded loop stopped early; its output is still valid, only weaker
+    /// A bounded loop stopped early. One policy everywhere: the outputs are filled and valid (every
+    /// guarantee holds but the one the stage documents as weakened), so callers may go on; the
+    /// pipeline does, and says so in its result (PipelineResult::*_budget_exhausted, the JSON).
+    budget_exhausted,
     decode_error,      ///< bytes that are not a readable image / file format
     io_error,          ///< a file could not be opened, read or written
     internal_error,    ///< a validator found a broken invariant: a bug in ccm, please report it
@@ -80,6 +83,27 @@ struct Status {
 
     static Status success() { return {}; }
     static Status error(StatusCode code, std::string message) { return {code, std::move(message)}; }
+};
+
+/// What a validator found: the one report shape of every stage's validator (`validate_pslg`,
+/// `validate_triangulation`, `validate_convex_mesh`; docs/README.md#validators). A validator only
+/// reads a stage's output, never fails, and records every broken guarantee here; the stage's own
+/// report type adds one count per kind of problem. `ok()` when no problem was found.
+struct ValidationReport {
+    /// The first kMaxProblems problems, in words, in the order found.
+    std::vector<std::string> problems;
+    /// How many problems were found in all (`problems` keeps only the first few).
+    std::size_t problem_count = 0;
+    static constexpr std::size_t kMaxProblems = 20;
+
+    bool ok() const { return problem_count == 0; }
+    /// The first problem found; empty when ok().
+    std::string first_problem() const { return problems.empty() ? std::string() : problems.front(); }
+    /// Records one problem.
+    void add_problem(std::string what) {
+        ++problem_count;
+        if (problems.size() < kMaxProblems) problems.push_back(std::move(what));
+    }
 };
 
 /// Bounds on input size that keep time and memory predictable. Every stage that allocates in

@@ -100,9 +100,9 @@ Status merge_convex(const TriMesh& mesh, const MergeOptions& options, PolygonMes
 /// Pre: valid vertex indices. O(total face size).
 double min_face_angle_deg(const PolygonMesh& mesh);
 
-/// What validate_convex_mesh found, as data. `ok` is true when every count is zero.
-struct ConvexMeshReport {
-    bool ok = true;
+/// What validate_convex_mesh found, as data: counts per kind of broken guarantee, each with its
+/// problems (ValidationReport); `ok()` when every count is zero and the mesh has faces.
+struct ConvexMeshReport : ValidationReport {
     std::size_t bad_indices = 0;         ///< out-of-range or repeated vertex indices, < 3 vertices
     std::size_t outside_vertices = 0;    ///< vertices not finite or outside [0, W] x [0, H]
     std::size_t non_convex_faces = 0;    ///< faces not simple and strictly convex (exact)
@@ -115,7 +115,6 @@ struct ConvexMeshReport {
     bool area_mismatch = false;          ///< area_error above rounding (1e-9 · W·H)
     double min_angle_deg = 0.0;          ///< smallest corner angle over all faces
     std::size_t first_bad_face = static_cast<std::size_t>(-1);
-    std::string message;                 ///< the first problem found, for a human
 };
 
 /// Checks a convex mesh of the rectangle [0, W] x [0, H]: faces simple and strictly convex by exact

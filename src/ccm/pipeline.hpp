@@ -46,10 +46,11 @@ struct PipelineOptions {
     FitOptions fit;
     /// Fit colours and compute nRMS (coverage + least squares). Off: stop after the merge.
     bool fit_colors = true;
-    /// Run validate_convex_mesh on the result (O(n log n), 5-10 % of the time) and fail with
-    /// internal_error if it finds a broken guarantee. On by default in debug builds (as every
-    /// stage validator, docs/README.md#validators); release callers turn it on when they want the
-    /// proof.
+    /// Run every stage's validator on its output (validate_pslg on G, validate_triangulation on
+    /// the refined triangulation, validate_convex_mesh on every merged mesh; O(n log n) each, about
+    /// as long as the stages they check) and fail with internal_error at the first broken
+    /// guarantee. On by default in debug builds (docs/README.md#validators); release callers turn
+    /// it on when they want the proof.
     bool validate = validate_by_default();
     /// Bounds on the input, copied into every stage's own limits.
     Limits limits;
@@ -96,12 +97,17 @@ struct PipelineResult {
     /// are filled as for the CCM.
     VoronoiResult voronoi;
     MergeReport merge_report;
-    ConvexMeshReport validation;      ///< filled when options.validate
+    PslgReport graph_validation;      ///< validate_pslg of `graph`, filled when options.validate
+    TriangulationReport triangulation_validation;  ///< of `triangles`, when options.validate
+    ConvexMeshReport validation;      ///< validate_convex_mesh of `polygons`, when options.validate
     Coverage coverage;                ///< exact pixel coverage of `polygons` (when fit_colors)
     ColorFit fit;                     ///< colours for the input's channels (1 or 3)
     double nrms = 0.0;                ///< nRMS %, gray image (LSD's input), least-squares colours
     double nrms_rgb = -1.0;           ///< nRMS %, RGB channels; -1 for gray input
     double min_angle_deg = 0.0;       ///< smallest angle over all faces
+    /// The budget_exhausted policy (ccm/core.hpp, StatusCode::budget_exhausted): a stage that ran
+    /// out of its work budget left a valid but weaker output; the pipeline goes on and says so.
+    bool pslg_budget_exhausted = false;    ///< build_pslg skipped segments (pslg_report.segments_skipped)
     bool refine_budget_exhausted = false;  ///< the refinement stopped at its Steiner budget
     ErrorMergeReport error_report;    ///< error objective only
     std::vector<CurvePoint> curve;    ///< one per PipelineOptions::face_counts, in that order
@@ -112,8 +118,9 @@ struct PipelineResult {
 /// or f32). LSD and the gray nRMS use the gray image (to_gray); for colour input the colours are
 /// fitted per channel as well (nrms_rgb, fit.channels == 3). Deterministic apart from time_ms.
 /// Errors: whatever a stage returns (invalid_argument, limit_exceeded, ...), with the stage named
-/// in the message; internal_error if validation finds a broken guarantee. A refinement that runs
-/// out of its Steiner budget is not an error (the mesh stays valid; refine_budget_exhausted).
+/// in the message; internal_error if validation finds a broken guarantee. A stage that runs out of
+/// its budget is not an error (its output stays valid, only weaker): build_pslg's work budget
+/// (pslg_budget_exhausted) and the refinement's Steiner budget (refine_budget_exhausted).
 /// With options.method == Method::voronoi the steps after LSD are voronoi_partition (ccm/voronoi.hpp,
 /// on LSD's segments shifted by +0.5 into the pixel-corner frame), the same validation without a
 /// graph or an angle bound, then coverage and colours as above.

@@ -77,8 +77,9 @@ struct PslgOptions {
 };
 
 /// What segment refinement did (filled by build_pslg) and what a validation found (filled by
-/// validate_pslg). One type so that a test can compare them side by side.
-struct PslgReport {
+/// validate_pslg: the counts below and ValidationReport's problems). One type so that a test can
+/// compare them side by side; a report of build_pslg alone has no problems, so it is ok().
+struct PslgReport : ValidationReport {
     // --- build counts
     std::size_t input_segments = 0;       ///< segments given
     std::size_t ignored_segments = 0;     ///< zero-length, outside the image, or shorter than the option
@@ -98,8 +99,7 @@ struct PslgReport {
     /// an ignored segment. Empty when not computed.
     std::vector<double> max_distance_px;
 
-    // --- validation (validate_pslg)
-    bool validated = false;
+    // --- validation (validate_pslg); every count above 0 comes with its problems
     std::size_t crossing_edges = 0;       ///< pairs of edges meeting other than at a shared endpoint
     std::size_t vertices_on_edges = 0;    ///< vertices in the relative interior of another edge
     std::size_t duplicate_vertices = 0;   ///< vertex pairs with equal coordinates
@@ -111,14 +111,6 @@ struct PslgReport {
     std::size_t isolated_vertices = 0;    ///< vertices without an edge (allowed, reported)
     double min_angle_deg = 360.0;         ///< smallest angle between consecutive edges at a vertex
     double worst_distance_px = 0.0;       ///< max of max_distance_px
-    std::vector<std::string> problems;    ///< the first few violations, in words
-
-    /// True when the validation found no violation (isolated vertices are not violations).
-    bool ok() const {
-        return validated && crossing_edges == 0 && vertices_on_edges == 0 && duplicate_vertices == 0 &&
-               bad_edges == 0 && small_angles == 0 && outside_vertices == 0 && border_gaps == 0 &&
-               uncovered_segments == 0;
-    }
 };
 
 /// A segment as two endpoints in the pixel-corner frame.
@@ -151,8 +143,8 @@ Status build_pslg_corner_frame(const std::vector<SegmentEnds>& segments, int wid
 /// doubles with a tolerance of 1e-9 rad and 1e-6 px. Coverage is decided exactly (up to that
 /// tolerance) from the union of within-epsilon intervals; max_distance_px is as in build_pslg
 /// when options.report_distances, else epsilon for a covered segment and epsilon + 1 for an
-/// uncovered one. Never fails: problems are counted in the returned report (validated = true),
-/// with the first few described in `problems`.
+/// uncovered one. Never fails: problems are counted in the returned report, the first few
+/// described in `problems` (isolated vertices are counted, not problems).
 PslgReport validate_pslg(const Pslg& graph, int width, int height, const PslgOptions& options,
                          const std::vector<Segment>& segments);
 

@@ -160,8 +160,9 @@ struct ValidateOptions {
     double relative_area_tolerance = 1e-9;
 };
 
-/// The result of `validate_triangulation`, as data. `ok()` when no invariant is broken.
-struct TriangulationReport {
+/// The result of `validate_triangulation`, as data: counts per kind of broken invariant, each
+/// with its problems (ValidationReport); `ok()` when no invariant is broken.
+struct TriangulationReport : ValidationReport {
     std::size_t triangles = 0;
     std::size_t vertices = 0;
     std::size_t constrained_edges = 0;  ///< counted once per edge
@@ -177,12 +178,6 @@ struct TriangulationReport {
     bool area_mismatch = false;
     double min_angle_deg = 0.0;
     double max_angle_deg = 0.0;
-    std::string first_problem;  ///< a human-readable description of the first broken invariant
-
-    bool ok() const {
-        return bad_index == 0 && non_positive == 0 && asymmetric_adjacency == 0 && asymmetric_constraints == 0 &&
-               unconstrained_boundary == 0 && non_delaunay_edges == 0 && !area_mismatch;
-    }
 };
 
 /// Checks every TriMesh invariant. Never fails; reports.

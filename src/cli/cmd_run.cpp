@@ -171,6 +171,7 @@ std::string json_summary(const std::string& path, const PipelineResult& r, const
     j.key("graph_edges").value(static_cast<std::int64_t>(r.graph.segments.size()));
     j.key("triangles").value(static_cast<std::int64_t>(r.triangles.triangles.size()));
     j.key("steiner_points").value(static_cast<std::int64_t>(r.refine_report.steiner_points));
+    j.key("pslg_budget_exhausted").value(r.pslg_budget_exhausted);
     j.key("refine_budget_exhausted").value(r.refine_budget_exhausted);
     j.key("faces").value(static_cast<std::int64_t>(r.polygons.faces.size()));
     j.key("vertices").value(static_cast<std::int64_t>(r.polygons.vertices.size()));
@@ -371,10 +372,10 @@ void print_report(std::string& out, const std::string& path, const PipelineResul
     const MergeReport& m = r.merge_report;
     appendf(out, "  lsd          %8.2f ms  %zu segments\n", r.time_ms.lsd, r.segments.size());
     appendf(out, "  pslg         %8.2f ms  %zu vertices, %zu edges (%zu T-, %zu L-junctions, %zu "
-                "crossings split, %zu cut)\n",
+                "crossings split, %zu cut)%s\n",
                 r.time_ms.pslg, r.graph.vertices.size(), r.graph.segments.size(),
                 r.pslg_report.t_junctions, r.pslg_report.l_junctions, r.pslg_report.crossings_split,
-                r.pslg_report.crossings_cut);
+                r.pslg_report.crossings_cut, r.pslg_budget_exhausted ? ", budget exhausted" : "");
     appendf(out, "  triangulate  %8.2f ms  %zu triangles, %zu Steiner points (refine %.2f ms), min "
                 "angle %.2f deg%s\n",
                 r.time_ms.triangulate, r.triangles.triangles.size(), r.refine_report.steiner_points,

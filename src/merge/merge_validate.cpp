@@ -30,8 +30,8 @@ constexpr double kCoverageTolerancePx = 1e-6;
 
 struct Problem {
     ConvexMeshReport& r;
-    void note(const std::string& m, std::size_t face = static_cast<std::size_t>(-1)) {
-        if (r.message.empty()) r.message = m;
+    void note(std::string m, std::size_t face = static_cast<std::size_t>(-1)) {
+        r.add_problem(std::move(m));
         if (face != static_cast<std::size_t>(-1) && r.first_bad_face == static_cast<std::size_t>(-1))
             r.first_bad_face = face;
     }
@@ -259,9 +259,6 @@ ConvexMeshReport validate_convex_mesh(const PolygonMesh& mesh, double width, dou
             }
         }
     }
-    r.ok = r.bad_indices == 0 && r.outside_vertices == 0 && r.non_convex_faces == 0 &&
-           r.small_angles == 0 && r.unmatched_edges == 0 && r.uncovered_graph_edges == 0 &&
-           !r.area_mismatch && !mesh.faces.empty();
     return r;
 }
 

@@ -54,6 +54,31 @@ Status fit_mesh_colors(const PolygonMesh& mesh, const ImageView& image, const Im
     return Status::success();
 }
 
+// The guarantees of G, checked (validate_pslg). When the build stopped at its work budget the
+// segments it skipped are not covered, as documented; then every guarantee but coverage is checked.
+Status validate_graph(const PslgOptions& pslg, PipelineResult& result) {
+    static const std::vector<Segment> kNoSegments;
+    const std::vector<Segment>& covered = result.pslg_budget_exhausted ? kNoSegments : result.segments;
+    result.graph_validation = validate_pslg(result.graph, result.width, result.height, pslg, covered);
+    if (!result.graph_validation.ok())
+        return Status::error(StatusCode::internal_error,
+                             "pslg: the graph fails validation: " + result.graph_validation.first_problem());
+    return Status::success();
+}
+
+// The invariants of the refined triangulation, checked (validate_triangulation): it covers the
+// image rectangle.
+Status validate_triangles(PipelineResult& result) {
+    ValidateOptions check;
+    check.compute_angles = false;
+    check.expected_area_px2 = static_cast<double>(result.width) * static_cast<double>(result.height);
+    result.triangulation_validation = validate_triangulation(result.triangles, check);
+    if (!result.triangulation_validation.ok())
+        return Status::error(StatusCode::internal_error, "refine: the triangulation fails validation: " +
+                                                             result.triangulation_validation.first_problem());
+    return Status::success();
+}
+
 // The guarantees of one mesh, checked (validate_convex_mesh).
 Status validate_mesh(const PolygonMesh& mesh, const PipelineOptions& options, PipelineResult& result) {
     // The angle bound inherited from the triangulation is the smaller of the merge's bound and
@@ -61,9 +86,9 @@ Status validate_mesh(const PolygonMesh& mesh, const PipelineOptions& options, Pi
     const double bound = std::min(options.merge.min_angle_deg, result.refine_report.min_angle_deg);
     result.validation = validate_convex_mesh(mesh, result.width, result.height, &result.graph, bound);
     result.min_angle_deg = result.validation.min_angle_deg;
-    if (!result.validation.ok)
+    if (!result.validation.ok())
         return Status::error(StatusCode::internal_error,
-                             "merge: the convex mesh fails validation: " + result.validation.message);
+                             "merge: the convex mesh fails validation: " + result.validation.first_problem());
     return Status::success();
 }
 
@@ -160,9 +185,9 @@ Status voronoi_stage(const ImageView& gray_view, const PipelineOptions& options,
     result.time_ms.voronoi = ms_since(t0);
     if (options.validate) {
         result.validation = validate_convex_mesh(result.polygons, result.width, result.height, nullptr, 0.0);
-        if (!result.validation.ok)
+        if (!result.validation.ok())
             return Status::error(StatusCode::internal_error,
-                                 "voronoi: the partition fails validation: " + result.validation.message);
+                                 "voronoi: the partition fails validation: " + result.validation.first_problem());
     }
     result.min_angle_deg = min_face_angle_deg(result.polygons);
     return Status::success();
@@ -214,8 +239,16 @@ Status run_pipeline(const ImageView& image, const PipelineOptions& options, Pipe
     PslgOptions pslg = options.pslg;
     pslg.limits = options.limits;
     st = build_pslg(result.segments, image.width, image.height, pslg, result.graph, result.pslg_report);
-    if (!st) return stage_error("pslg", st);
+    if (st.code == StatusCode::budget_exhausted) {
+        result.pslg_budget_exhausted = true;  // G is valid, some segments were not inserted
+    } else if (!st) {
+        return stage_error("pslg", st);
+    }
     result.time_ms.pslg = ms_since(t0);
+    if (options.validate) {
+        st = validate_graph(pslg, result);
+        if (!st) return st;
+    }
 
     // 3. Constrained Delaunay triangulation of G and refinement to the minimum angle.
     t0 = Clock::now();
@@ -246,6 +279,10 @@ Status run_pipeline(const ImageView& image, const PipelineOptions& options, Pipe
     }
     result.time_ms.refine = ms_since(t_refine);
     result.time_ms.triangulate = ms_since(t0);
+    if (options.validate) {
+        st = validate_triangles(result);
+        if (!st) return st;
+    }
 
     // 4. Convex merge (Algorithm 4), or the error objective's merge (ccm/error_mesh.hpp).
     t0 = Clock::now();

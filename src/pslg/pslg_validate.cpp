@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace ccm {
 namespace pslg_detail {
@@ -20,11 +21,8 @@ namespace pslg_detail {
 namespace {
 constexpr double kAngleTolRad = 1e-9;
 constexpr double kDistTolPx = 1e-6;
-constexpr std::size_t kMaxProblems = 20;
 
-void note(PslgReport& rep, const std::string& what) {
-    if (rep.problems.size() < kMaxProblems) rep.problems.push_back(what);
-}
+void note(PslgReport& rep, std::string what) { rep.add_problem(std::move(what)); }
 
 std::string pt(Vec2 p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; }
 
@@ -140,7 +138,6 @@ using namespace pslg_detail;
 PslgReport validate_pslg_corner_frame(const Pslg& g, int width, int height, const PslgOptions& options,
                                       const std::vector<SegmentEnds>& segments) {
     PslgReport rep;
-    rep.validated = true;
     rep.input_segments = segments.size();
     if (width <= 0 || height <= 0) {
         ++rep.outside_vertices;

@@ -554,7 +554,7 @@ Status refine(const RefineOptions& options, TriMesh& mesh, RefineReport& report)
         vo.check_delaunay = false;
         vo.compute_angles = false;
         const TriangulationReport vr = validate_triangulation(mesh, vo);
-        if (!vr.ok()) return Status::error(StatusCode::invalid_argument, "refine: the input mesh is not a valid triangulation: " + vr.first_problem);
+        if (!vr.ok()) return Status::error(StatusCode::invalid_argument, "refine: the input mesh is not a valid triangulation: " + vr.first_problem());
     }
 
     Refiner r;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace ccm {
 namespace {
@@ -18,9 +19,7 @@ namespace {
 int next3(int i) { return i == 2 ? 0 : i + 1; }
 int prev3(int i) { return i == 0 ? 2 : i - 1; }
 
-void note(TriangulationReport& r, const std::string& text) {
-    if (r.first_problem.empty()) r.first_problem = text;
-}
+void note(TriangulationReport& r, std::string text) { r.add_problem(std::move(text)); }
 
 }  // namespace
 

@@ -76,9 +76,9 @@ void require_stage_guarantees(const ccm::PipelineOptions& o, const ccm::Pipeline
     if (!g.ok()) std::fprintf(stderr, "fuzz: validate_pslg failed\n");
     FUZZ_REQUIRE(g.ok(), "pslg: G is planar, clean and covers the segments");
     const ccm::TriangulationReport t = ccm::validate_triangulation(r.triangles);
-    if (!t.ok()) std::fprintf(stderr, "fuzz: %s\n", t.first_problem.c_str());
+    if (!t.ok()) std::fprintf(stderr, "fuzz: %s\n", t.first_problem().c_str());
     FUZZ_REQUIRE(t.ok(), "refine: a valid constrained Delaunay triangulation");
-    FUZZ_REQUIRE(r.validation.ok, "merge: a valid convex mesh (validate_convex_mesh)");
+    FUZZ_REQUIRE(r.validation.ok(), "merge: a valid convex mesh (validate_convex_mesh)");
     if (o.fit_colors) {
         FUZZ_REQUIRE(std::isfinite(r.nrms) && r.nrms >= 0.0, "nRMS finite");
         FUZZ_REQUIRE(r.fit.colors.size() == r.polygons.faces.size() * std::size_t(r.fit.channels), "a colour per face");

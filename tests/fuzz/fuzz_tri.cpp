@@ -24,7 +24,7 @@ constexpr std::size_t kMaxVerticesToRefine = 32;
 
 void require_valid(const ccm::TriMesh& mesh, const char* what) {
     const ccm::TriangulationReport report = ccm::validate_triangulation(mesh);
-    if (!report.ok()) std::fprintf(stderr, "fuzz: %s\n", report.first_problem.c_str());
+    if (!report.ok()) std::fprintf(stderr, "fuzz: %s\n", report.first_problem().c_str());
     FUZZ_REQUIRE(report.ok(), what);
 }
 
