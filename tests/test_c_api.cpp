@@ -207,7 +207,7 @@ TEST_CASE("c api: options init gives the C++ defaults; bad options are refused",
     CHECK(o.min_distance_px == p.pslg.min_distance_px);
     CHECK(o.min_graph_angle_deg == p.pslg.min_graph_angle_deg);
     CHECK(o.cut_fraction == p.pslg.cut_fraction);
-    CHECK(o.min_angle_deg == p.refine.min_angle_deg);
+    CHECK(o.min_angle_deg == p.min_angle_deg);
     CHECK(o.target_faces == 0);
     CHECK(o.fit_colors == 1);
     CHECK(o.validate == (p.validate ? 1 : 0));
@@ -281,7 +281,7 @@ TEST_CASE("c api: ccm_run gives what run_pipeline gives, bit for bit", "[c_api]"
     const Handle<ccm_result> result = c_run(ctx.get(), image.get(), &o);
 
     ccm::PipelineOptions p;
-    p.refine.min_angle_deg = p.merge.min_angle_deg = 25.0;
+    p.min_angle_deg = 25.0;
     p.validate = true;
     ccm::PipelineResult want;
     REQUIRE(ccm::run_pipeline(img.view(), p, want).ok());

@@ -116,7 +116,7 @@ TEST_CASE("findings: a 16x16 image at 35 degrees and Min Distance 1 px stays sma
     REQUIRE(image.width == 16);
     REQUIRE(image.height == 16);
     ccm::PipelineOptions o;
-    o.refine.min_angle_deg = o.merge.min_angle_deg = 35;
+    o.min_angle_deg = 35;
     o.pslg.min_distance_px = o.merge.perturb_distance_px = 1;
     o.pslg.vertex_clearance_px = std::min(o.pslg.vertex_clearance_px, o.pslg.cut_fraction * o.pslg.min_distance_px);
     o.merge.perturb = false;

@@ -45,7 +45,7 @@ ccm_options default_options() {
     o.min_distance_px = p.pslg.min_distance_px;
     o.min_graph_angle_deg = p.pslg.min_graph_angle_deg;
     o.cut_fraction = p.pslg.cut_fraction;
-    o.min_angle_deg = p.refine.min_angle_deg;
+    o.min_angle_deg = p.min_angle_deg;
     o.max_area_px2 = p.refine.max_area_px2;
     o.max_steiner_points = p.refine.max_steiner_points;
     o.target_faces = p.merge.target_faces;
@@ -95,8 +95,7 @@ Status to_pipeline_options(const ccm_options* options, PipelineOptions& out) {
     out.pslg.cut_fraction = o.cut_fraction;
     if (o.cut_fraction * o.min_distance_px < out.pslg.vertex_clearance_px)
         out.pslg.vertex_clearance_px = o.cut_fraction * o.min_distance_px;
-    out.refine.min_angle_deg = o.min_angle_deg;
-    out.merge.min_angle_deg = o.min_angle_deg;
+    out.min_angle_deg = o.min_angle_deg;
     out.refine.max_area_px2 = o.max_area_px2;
     out.refine.max_steiner_points = static_cast<std::size_t>(o.max_steiner_points);
     out.merge.target_faces = static_cast<std::size_t>(o.target_faces);

@@ -36,6 +36,15 @@ enum class Method {
 
 struct PipelineOptions {
     Method method = Method::ccm;
+    /// Min Angle, the one angle bound of the mesh (degrees, 0..45): run_pipeline gives it to the
+    /// refinement and to the merge (it overrides refine.min_angle_deg and merge.min_angle_deg),
+    /// and the validator checks every face corner against it. Its relation to φ
+    /// (pslg.min_graph_angle_deg, 30° by default), by Definition 2 of the CCM paper: for a graph
+    /// whose angles are all ≥ φ ≤ 60°, a mesh with every angle ≥ arcsin(sin(φ/2)/√2) exists, which
+    /// is what the paper proves (10.5° for φ = 30°, 20.7° for φ = 60°). The default 20° is the
+    /// authors' value: above the proven 10.5°, what the refinement reaches on every reference
+    /// photo, and checked (not assumed) by validate_convex_mesh (docs/paper-map.md, "Definition 2").
+    double min_angle_deg = 20.0;
     VoronoiOptions voronoi;  ///< Method::voronoi only (its target_faces is the face count)
     LsdOptions lsd;
     PslgOptions pslg;

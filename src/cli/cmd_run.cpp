@@ -210,7 +210,7 @@ std::string json_summary(const std::string& path, const PipelineResult& r, const
     }
     j.key("options").begin_object();
     j.key("min_distance_px").value(cfg.pipeline.pslg.min_distance_px);
-    j.key("min_angle_deg").value(cfg.pipeline.refine.min_angle_deg);
+    j.key("min_angle_deg").value(cfg.pipeline.min_angle_deg);
     j.key("graph_angle_deg").value(cfg.pipeline.pslg.min_graph_angle_deg);
     j.key("perturb").value(cfg.pipeline.merge.perturb);
     j.key("lsd_scale").value(cfg.pipeline.lsd.scale);
@@ -625,8 +625,7 @@ int cmd_run(int argc, char** argv) {
             rc = need_double(p.pslg.min_distance_px, 1e-3, 1e3);
             p.merge.perturb_distance_px = p.pslg.min_distance_px;
         } else if (a == "--min-angle") {
-            rc = need_double(p.refine.min_angle_deg, 0.0, 45.0);
-            p.merge.min_angle_deg = p.refine.min_angle_deg;
+            rc = need_double(p.min_angle_deg, 0.0, 45.0);
         } else if (a == "--graph-angle") {
             rc = need_double(p.pslg.min_graph_angle_deg, 1.0, 90.0);
         } else if (a == "--cut-fraction") {

@@ -203,7 +203,21 @@ bool validate_by_default() {
 #endif
 }
 
-Status run_pipeline(const ImageView& image, const PipelineOptions& options, PipelineResult& result) {
+namespace {
+
+// The stage options as run_pipeline uses them: the one Min Angle given to the refinement and to
+// the merge.
+PipelineOptions with_one_angle_bound(const PipelineOptions& given) {
+    PipelineOptions options = given;
+    options.refine.min_angle_deg = given.min_angle_deg;
+    options.merge.min_angle_deg = given.min_angle_deg;
+    return options;
+}
+
+}  // namespace
+
+Status run_pipeline(const ImageView& image, const PipelineOptions& given, PipelineResult& result) {
+    const PipelineOptions options = with_one_angle_bound(given);
     result = PipelineResult{};
     const Clock::time_point t_start = Clock::now();
     Status st = check_view(image, options.limits, "image");

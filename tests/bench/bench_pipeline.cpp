@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
         else if (a == "--max-cut" && i + 1 < argc) opt.merge.max_cut_distance_px = std::atof(argv[++i]);
         else if (a == "--no-stars") opt.merge.split_stars = false;
         else if (a == "--no-perturb") opt.merge.perturb = false;
-        else if (a == "--min-angle" && i + 1 < argc) opt.refine.min_angle_deg = opt.merge.min_angle_deg = std::atof(argv[++i]);
+        else if (a == "--min-angle" && i + 1 < argc) opt.min_angle_deg = std::atof(argv[++i]);
         else if (a == "--graph-angle" && i + 1 < argc) opt.pslg.min_graph_angle_deg = std::atof(argv[++i]);
         else if (a == "--cut-fraction" && i + 1 < argc) opt.pslg.cut_fraction = std::atof(argv[++i]);
         else inputs.push_back(a);

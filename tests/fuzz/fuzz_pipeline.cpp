@@ -33,8 +33,7 @@ ccm::PipelineOptions read_options(ccm::fuzz::ByteReader& b) {
     o.pslg.cut_fraction = b.range(0.05, 0.95);
     o.pslg.vertex_clearance_px = b.range(0.01, 1.0) * o.pslg.cut_fraction * eps;  // in (0, r]
     const double angle = b.range(0.0, 34.0);
-    o.refine.min_angle_deg = angle;
-    o.merge.min_angle_deg = angle;
+    o.min_angle_deg = angle;
     const std::uint8_t steiner = b.byte();
     o.refine.max_steiner_points = steiner == 255 ? 0 : 8u * steiner;  // 0: automatic
     const std::uint8_t flags = b.byte();
