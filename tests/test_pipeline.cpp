@@ -314,3 +314,23 @@ TEST_CASE("ccm run DIR: --jobs keeps outputs and CSV order; --shard partitions t
     std::system(("rm -rf '" + dir + "'").c_str());
 }
 #endif
+
+TEST_CASE("a graph budget that runs out is tolerated and reported (budget_exhausted policy)", "[pipeline]") {
+    const int w = 64, h = 64;
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(w) * h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) pixels[static_cast<std::size_t>(y) * w + x] = ((x / 16 + y / 16) % 2) ? 230 : 25;
+    ccm::PipelineOptions options;
+    options.pslg.max_work = 1;  // runs out after the first segment
+    options.validate = true;    // every guarantee but coverage still holds
+    ccm::PipelineResult r;
+    const ccm::Status st = ccm::run_pipeline(ccm::make_view_u8(pixels.data(), w, h, 1), options, r);
+    INFO(st.message);
+    REQUIRE(st.ok());
+    CHECK(r.pslg_budget_exhausted);
+    CHECK(r.pslg_report.segments_skipped > 0);
+    CHECK(r.graph_validation.ok());
+    CHECK(r.triangulation_validation.ok());
+    CHECK(r.validation.ok());
+    CHECK(!r.polygons.faces.empty());
+}

@@ -125,7 +125,7 @@ using SegmentEnds = std::array<Vec2, 2>;
 /// edges through every vertex on it; every point of every input segment that is not ignored lies
 /// within epsilon of an edge. Deterministic. O((k + m) log(k + m)) expected for k segments with m
 /// junctions of bounded local density (a uniform grid answers all neighbour queries).
-/// Errors (graph and report untouched except input_segments): invalid_argument for width or
+/// Errors (graph empty, report empty but for input_segments): invalid_argument for width or
 /// height <= 0, bad options, or a non-finite endpoint ("segment 17 has a non-finite endpoint");
 /// limit_exceeded for more than limits.max_segments segments or a dimension above
 /// limits.max_dimension. budget_exhausted when options.max_work ran out: `graph` and `report`

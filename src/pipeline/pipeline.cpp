@@ -195,14 +195,6 @@ Status voronoi_stage(const ImageView& gray_view, const PipelineOptions& options,
 
 }  // namespace
 
-bool validate_by_default() {
-#ifdef NDEBUG
-    return false;
-#else
-    return true;
-#endif
-}
-
 namespace {
 
 // The stage options as run_pipeline uses them: the one Min Angle given to the refinement and to
@@ -214,11 +206,131 @@ PipelineOptions with_one_angle_bound(const PipelineOptions& given) {
     return options;
 }
 
-}  // namespace
+// 1. LSD on the gray image.
+Status lsd_stage(const ImageView& gray_view, const PipelineOptions& options, PipelineResult& result) {
+    const Clock::time_point t0 = Clock::now();
+    LsdOptions lsd = options.lsd;
+    lsd.limits = options.limits;
+    const Status st = detect_segments(gray_view, lsd, result.segments);
+    if (!st) return stage_error("lsd", st);
+    result.time_ms.lsd = ms_since(t0);
+    return Status::success();
+}
 
-Status run_pipeline(const ImageView& image, const PipelineOptions& given, PipelineResult& result) {
-    const PipelineOptions options = with_one_angle_bound(given);
-    result = PipelineResult{};
+// 2. Segment refinement (Algorithm 3): planar graph G with the border. A work budget that runs
+// out is tolerated (the budget_exhausted policy, core.hpp).
+Status graph_stage(const PipelineOptions& options, PipelineResult& result) {
+    const Clock::time_point t0 = Clock::now();
+    PslgOptions pslg = options.pslg;
+    pslg.limits = options.limits;
+    const Status st = build_pslg(result.segments, result.width, result.height, pslg, result.graph,
+                                 result.pslg_report);
+    if (st.code == StatusCode::budget_exhausted) {
+        result.pslg_budget_exhausted = true;  // G is valid, some segments were not inserted
+    } else if (!st) {
+        return stage_error("pslg", st);
+    }
+    result.time_ms.pslg = ms_since(t0);
+    return options.validate ? validate_graph(pslg, result) : Status::success();
+}
+
+// The automatic Steiner budget (RefineOptions) is 20 per vertex + 10^4; here its constant is at
+// most the pixel count, so the work downstream (faces, coverage, colour fit) stays bounded by the
+// input's size on tiny images refined to angles where refinement need not end (above ~34°).
+// Unchanged for any image of 10^4 pixels or more.
+RefineOptions pipeline_refine_options(const PipelineOptions& options, const PipelineResult& result) {
+    RefineOptions refine_options = options.refine;
+    if (refine_options.max_steiner_points == 0) {
+        const std::size_t pixels = static_cast<std::size_t>(result.width) * static_cast<std::size_t>(result.height);
+        refine_options.max_steiner_points = 20 * result.triangles.vertices.size() + std::min<std::size_t>(10000, pixels);
+    }
+    return refine_options;
+}
+
+// 3. Constrained Delaunay triangulation of G (densified for the error objective) and refinement
+// to the minimum angle; a Steiner budget that runs out is tolerated (core.hpp).
+Status triangulation_stage(const ImageView& gray_view, const PipelineOptions& options, PipelineResult& result) {
+    const Clock::time_point t0 = Clock::now();
+    TriangulateOptions tri = options.triangulate;
+    tri.limits = options.limits;
+    Status st;
+    if (options.objective == MergeObjective::error) {
+        st = triangulate_densified(gray_view, options, tri, result);
+        if (!st) return st;
+    } else {
+        st = triangulate(result.graph, tri, result.triangles, result.triangulate_report);
+        if (!st) return stage_error("triangulate", st);
+    }
+    const Clock::time_point t_refine = Clock::now();
+    st = refine(pipeline_refine_options(options, result), result.triangles, result.refine_report);
+    if (st.code == StatusCode::budget_exhausted) {
+        result.refine_budget_exhausted = true;  // the mesh is valid, only some angles are worse
+    } else if (!st) {
+        return stage_error("refine", st);
+    }
+    result.time_ms.refine = ms_since(t_refine);
+    result.time_ms.triangulate = ms_since(t0);
+    return options.validate ? validate_triangles(result) : Status::success();
+}
+
+// 4. Convex merge (Algorithm 4), or the error objective's merge (ccm/error_mesh.hpp): one mesh
+// per requested face count, the first one into `polygons`, the others into the curve.
+Status merge_stage(const ImageView& image, const PipelineOptions& options, PipelineResult& result) {
+    const Clock::time_point t0 = Clock::now();
+    std::vector<PolygonMesh> meshes;
+    std::vector<MergeReport> reports;
+    if (options.objective == MergeObjective::error) {
+        const Status st = merge_error_objective(image, options, result, meshes, reports);
+        if (!st) return st;
+    } else {
+        const std::size_t runs = std::max<std::size_t>(1, options.face_counts.size());
+        meshes.resize(runs);
+        reports.resize(runs);
+        for (std::size_t i = 0; i < runs; ++i) {
+            MergeOptions merge = options.merge;
+            if (!options.face_counts.empty()) merge.target_faces = options.face_counts[i];
+            const Status st = merge_convex(result.triangles, merge, meshes[i], reports[i]);
+            if (!st) return stage_error("merge", st);
+        }
+    }
+    result.polygons = std::move(meshes[0]);
+    result.merge_report = reports[0];
+    for (std::size_t i = 1; i < meshes.size(); ++i) {
+        CurvePoint c;
+        c.target = options.face_counts[i];
+        c.polygons = std::move(meshes[i]);
+        c.merge_report = reports[i];
+        result.curve.push_back(std::move(c));
+    }
+    result.time_ms.merge = ms_since(t0);
+    return Status::success();
+}
+
+// The guarantees of every merged mesh, checked (when options.validate), and the smallest angle;
+// then the curve gets its first point, `polygons` itself.
+Status check_meshes(const PipelineOptions& options, PipelineResult& result) {
+    if (options.validate) {
+        for (const CurvePoint& c : result.curve) {
+            const Status st = validate_mesh(c.polygons, options, result);
+            if (!st) return st;
+        }
+        const Status st = validate_mesh(result.polygons, options, result);
+        if (!st) return st;
+    } else {
+        result.min_angle_deg = min_face_angle_deg(result.polygons);
+    }
+    if (!options.face_counts.empty()) {  // the first count is `polygons`; the curve lists all
+        CurvePoint first;
+        first.target = options.face_counts[0];
+        first.polygons = result.polygons;
+        first.merge_report = result.merge_report;
+        result.curve.insert(result.curve.begin(), std::move(first));
+    }
+    return Status::success();
+}
+
+// The steps of run_pipeline, into a fresh `result`.
+Status run_steps(const ImageView& image, const PipelineOptions& options, PipelineResult& result) {
     const Clock::time_point t_start = Clock::now();
     Status st = check_view(image, options.limits, "image");
     if (!st) return st;
@@ -233,123 +345,35 @@ Status run_pipeline(const ImageView& image, const PipelineOptions& given, Pipeli
     if (!st) return stage_error("gray", st);
     const ImageView gray_view = gray.view();
 
-    // 1. LSD.
-    Clock::time_point t0 = Clock::now();
-    LsdOptions lsd = options.lsd;
-    lsd.limits = options.limits;
-    st = detect_segments(gray_view, lsd, result.segments);
-    if (!st) return stage_error("lsd", st);
-    result.time_ms.lsd = ms_since(t0);
-
-    if (options.method == Method::voronoi) {
+    st = lsd_stage(gray_view, options, result);
+    if (st && options.method == Method::voronoi) {
         st = voronoi_stage(gray_view, options, result);
-        if (st) st = fit_stage(image, gray_view, options, result);
-        result.time_ms.total = ms_since(t_start);
-        return st;
-    }
-
-    // 2. Segment refinement (Algorithm 3): planar graph G with the border.
-    t0 = Clock::now();
-    PslgOptions pslg = options.pslg;
-    pslg.limits = options.limits;
-    st = build_pslg(result.segments, image.width, image.height, pslg, result.graph, result.pslg_report);
-    if (st.code == StatusCode::budget_exhausted) {
-        result.pslg_budget_exhausted = true;  // G is valid, some segments were not inserted
-    } else if (!st) {
-        return stage_error("pslg", st);
-    }
-    result.time_ms.pslg = ms_since(t0);
-    if (options.validate) {
-        st = validate_graph(pslg, result);
-        if (!st) return st;
-    }
-
-    // 3. Constrained Delaunay triangulation of G and refinement to the minimum angle.
-    t0 = Clock::now();
-    TriangulateOptions tri = options.triangulate;
-    tri.limits = options.limits;
-    if (options.objective == MergeObjective::error) {
-        st = triangulate_densified(gray_view, options, tri, result);
-        if (!st) return st;
     } else {
-        st = triangulate(result.graph, tri, result.triangles, result.triangulate_report);
-        if (!st) return stage_error("triangulate", st);
+        if (st) st = graph_stage(options, result);
+        if (st) st = triangulation_stage(gray_view, options, result);
+        if (st) st = merge_stage(image, options, result);
+        if (st) st = check_meshes(options, result);
     }
-    const Clock::time_point t_refine = Clock::now();
-    // The automatic Steiner budget (RefineOptions) is 20 per vertex + 10^4; here its constant is
-    // at most the pixel count, so the work downstream (faces, coverage, colour fit) stays bounded
-    // by the input's size on tiny images refined to angles where refinement need not end (above
-    // ~34°). Unchanged for any image of 10^4 pixels or more.
-    RefineOptions refine_options = options.refine;
-    if (refine_options.max_steiner_points == 0) {
-        const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-        refine_options.max_steiner_points = 20 * result.triangles.vertices.size() + std::min<std::size_t>(10000, pixels);
-    }
-    st = refine(refine_options, result.triangles, result.refine_report);
-    if (st.code == StatusCode::budget_exhausted) {
-        result.refine_budget_exhausted = true;  // the mesh is valid, only some angles are worse
-    } else if (!st) {
-        return stage_error("refine", st);
-    }
-    result.time_ms.refine = ms_since(t_refine);
-    result.time_ms.triangulate = ms_since(t0);
-    if (options.validate) {
-        st = validate_triangles(result);
-        if (!st) return st;
-    }
-
-    // 4. Convex merge (Algorithm 4), or the error objective's merge (ccm/error_mesh.hpp).
-    t0 = Clock::now();
-    std::vector<PolygonMesh> meshes;
-    std::vector<MergeReport> reports;
-    if (options.objective == MergeObjective::error) {
-        st = merge_error_objective(image, options, result, meshes, reports);
-        if (!st) return st;
-    } else {
-        const std::size_t runs = std::max<std::size_t>(1, options.face_counts.size());
-        meshes.resize(runs);
-        reports.resize(runs);
-        for (std::size_t i = 0; i < runs; ++i) {
-            MergeOptions merge = options.merge;
-            if (!options.face_counts.empty()) merge.target_faces = options.face_counts[i];
-            st = merge_convex(result.triangles, merge, meshes[i], reports[i]);
-            if (!st) return stage_error("merge", st);
-        }
-    }
-    result.polygons = std::move(meshes[0]);
-    result.merge_report = reports[0];
-    for (std::size_t i = 1; i < meshes.size(); ++i) {
-        CurvePoint c;
-        c.target = options.face_counts[i];
-        c.polygons = std::move(meshes[i]);
-        c.merge_report = reports[i];
-        result.curve.push_back(std::move(c));
-    }
-    result.time_ms.merge = ms_since(t0);
-
-    // The guarantees, checked.
-    if (options.validate) {
-        for (const CurvePoint& c : result.curve) {
-            st = validate_mesh(c.polygons, options, result);
-            if (!st) return st;
-        }
-        st = validate_mesh(result.polygons, options, result);
-        if (!st) return st;
-    } else {
-        result.min_angle_deg = min_face_angle_deg(result.polygons);
-    }
-    if (!options.face_counts.empty()) {  // the first count is `polygons`; the curve lists all
-        CurvePoint first;
-        first.target = options.face_counts[0];
-        first.polygons = result.polygons;
-        first.merge_report = result.merge_report;
-        result.curve.insert(result.curve.begin(), std::move(first));
-    }
-
-    st = fit_stage(image, gray_view, options, result);
-    if (!st) return st;
+    if (st) st = fit_stage(image, gray_view, options, result);  // 5. coverage and colours
     result.time_ms.total = ms_since(t_start);
-    return Status::success();
+    return st;
+}
+
+}  // namespace
+
+bool validate_by_default() {
+#ifdef NDEBUG
+    return false;
+#else
+    return true;
+#endif
+}
+
+Status run_pipeline(const ImageView& image, const PipelineOptions& given, PipelineResult& result) {
+    PipelineResult local;  // moved into `result` only on success
+    const Status st = run_steps(image, with_one_angle_bound(given), local);
+    result = st ? std::move(local) : PipelineResult{};
+    return st;
 }
 
 }  // namespace ccm

@@ -81,6 +81,7 @@ bool clip_or_ignore(Vec2& a, Vec2& b, int width, int height, const PslgOptions& 
 
 Status build_pslg_corner_frame(const std::vector<SegmentEnds>& segments, int width, int height,
                                const PslgOptions& options, Pslg& graph, PslgReport& report) {
+    graph = Pslg{};
     report = PslgReport{};
     report.input_segments = segments.size();
     Status st = check_inputs(segments.size(), width, height, options);

@@ -617,11 +617,12 @@ void Inserter::insert(Vec2 A, Vec2 B, PslgReport& report) {
     at.give_up_events = false;
     plan_ends(at);
     // Each failed round revokes a plan or a reverse T, so this ends; the cap is a safety net
-    // (after it: no plans, no junctions, only cuts, which always settles). 48 rounds is far more
-    // than the two end plans and the few reverse T's of one segment can need; it bounds the
-    // time only, never the result's guarantees (docs/pslg.md#constants).
+    // (after it: no plans, no junctions, only cuts, which always settles). kMaxPlannedRounds is
+    // far more than the two end plans and the few reverse T's of one segment can need; it bounds
+    // the time only, never the result's guarantees (docs/pslg.md#constants).
+    constexpr int kMaxPlannedRounds = 48;
     for (int round = 0;; ++round) {
-        if (round > 48 && !at.give_up_events) {
+        if (round > kMaxPlannedRounds && !at.give_up_events) {
             at.plan[0] = at.plan[1] = EndPlan{};
             at.give_up_events = true;
         }

@@ -68,12 +68,12 @@ double max_distance_to_graph(const Pslg& g, Grid& grid, Vec2 a, Vec2 b, double e
     double lo = 0.0;
     double hi = eps + kDistTolPx;
     // Most segments are edges of G (distance ~0): try that first, it saves most of the steps.
-    // The 1e-6 px radius of that first try is kDistTolPx on purpose: a distance below the
-    // validator's tolerance is reported as "on G" (docs/pslg.md#constants).
-    if (covered && covered_within(g, near, a, u, len, 1e-6, iv)) {
-        hi = 1e-6;
+    // The radius of that first try is kDistTolPx on purpose: a distance below the validator's
+    // tolerance is reported as "on G" (docs/pslg.md#constants).
+    if (covered && covered_within(g, near, a, u, len, kDistTolPx, iv)) {
+        hi = kDistTolPx;
     } else if (covered) {
-        lo = 1e-6;
+        lo = kDistTolPx;
     }
     if (!covered) {
         if (!covered_within(g, near, a, u, len, pad, iv)) return pad;

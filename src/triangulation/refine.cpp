@@ -36,6 +36,19 @@ using mesh_detail::next3;
 using mesh_detail::prev3;
 using mesh_detail::Work;
 
+// The constants of the refinement (docs/triangulation.md#constants):
+// Üngör's off-centre height over the shortest edge e is kOffCentreFactor·cot(α/2)·|e|. At
+// 0.5·cot(α/2) the new triangle over e would have apex angle exactly α (bad by rounding as often
+// as not); 0.475 = 0.95 × 0.5 puts it a little lower, so the new triangle is good with a margin
+// (Triangle's value).
+constexpr double kOffCentreFactor = 0.475;
+// Chew's lens test is used below this bound only: its squared form is right while 2α < 90°, and
+// from α = 45° on the lens would equal or contain the diametral circle and save nothing.
+constexpr double kLensMaxAngleDeg = 45.0;
+// Two shell points at a small input angle count as equidistant from its apex within this
+// relative difference (0.1 %): shell points are rounded constructions, so their radii agree only
+// to rounding, while two different shells differ by a factor 2.
+constexpr double kShellRadiusTolerance = 0.001;
 
 struct BadTriangle {
     double key;  // squared shortest edge: shortest first (bucketed, see BucketQueue)
@@ -180,10 +193,9 @@ struct Refiner {
                     // Only at a small input angle (below 60°, where the termination proofs stop):
                     // elsewhere the triangle is an ordinary bad triangle.
                     const bool small_angle = dot(d0, d1) > 0.5 * r0 * r1;
-                    // "Equidistant" within 0.1 %: shell points are rounded constructions, so
-                    // their radii agree only to rounding, while two different shells differ by
-                    // a factor 2 (docs/triangulation.md#constants).
-                    if (small_angle && std::fabs(r0 - r1) <= 0.001 * std::max(r0, r1)) exempt = true;
+                    // "Equidistant" up to rounding (kShellRadiusTolerance).
+                    if (small_angle && std::fabs(r0 - r1) <= kShellRadiusTolerance * std::max(r0, r1))
+                        exempt = true;
                 }
         }
         return true;
@@ -564,18 +576,15 @@ Status refine(const RefineOptions& options, TriMesh& mesh, RefineReport& report)
     r.good_cos2 = std::cos(alpha) * std::cos(alpha);
     // Chew's lens: v encroaches ab when the angle avb >= 180° - 2α, i.e. cos(avb) <= cos(2α)
     // (d < 0 and d² >= cos²(2α)|a-v|²|b-v|², see encroaches()). The squared form is right only
-    // while 2α < 90°; from α = 45° on the lens would equal or contain the diametral circle and
-    // save nothing, so the test falls back to the circle there (lens_cos2 = 0;
-    // docs/triangulation.md#constants).
-    if (options.encroachment == Encroachment::diametral_lens && options.min_angle_deg < 45) {
+    // while 2α < 90°; from α = kLensMaxAngleDeg on the test falls back to the circle
+    // (lens_cos2 = 0).
+    if (options.encroachment == Encroachment::diametral_lens && options.min_angle_deg < kLensMaxAngleDeg) {
         const double c2 = std::cos(2 * alpha);
         r.lens_cos2 = c2 * c2;
     }
     // Üngör's off-centre: the point on the bisector of the shortest edge e at height
-    // off_constant·|e|. At 0.5·cot(α/2) the new triangle over e would have apex angle exactly α
-    // (bad by rounding as often as not); 0.475 = 0.95 × 0.5 puts it a little lower, so the new
-    // triangle is good with a margin (Triangle's value; docs/triangulation.md#constants).
-    r.off_constant = alpha > 0 ? 0.475 * std::cos(alpha / 2) / std::sin(alpha / 2) : 1e300;
+    // off_constant·|e| (kOffCentreFactor).
+    r.off_constant = alpha > 0 ? kOffCentreFactor * std::cos(alpha / 2) / std::sin(alpha / 2) : 1e300;
     r.min_edge2 = options.min_edge_length_px * options.min_edge_length_px;
     r.budget = options.max_steiner_points ? options.max_steiner_points : 20 * nv + 10000;
 
