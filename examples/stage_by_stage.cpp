@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
     ccm::TriangulateReport tri_report;
     ccm::RefineReport refine_report;
     if (!(s = ccm::triangulate(graph, ccm::TriangulateOptions{}, triangles, tri_report)).ok()) return fail(s);
-    s = ccm::refine(ccm::RefineOptions{}, triangles, refine_report);
+    s = ccm::refine_delaunay(ccm::RefineOptions{}, triangles, refine_report);
     if (!s.ok() && s.code != ccm::StatusCode::budget_exhausted) return fail(s);  // still valid then
     lines.clear();
     for (const auto& t : triangles.triangles)

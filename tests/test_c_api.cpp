@@ -537,7 +537,7 @@ TEST_CASE("c api: the triangulator alone", "[c_api]") {
     refine.min_angle_deg = 28.0;
     refine.max_area_px2 = 2.0;
     ccm::RefineReport refined;
-    REQUIRE(ccm::refine(refine, want, refined).ok());
+    REQUIRE(ccm::refine_delaunay(refine, want, refined).ok());
     REQUIRE(m.vertex_count == want.vertices.size());
     REQUIRE(m.triangle_count == want.triangles.size());
     CHECK(m.crossing_vertices == 1);

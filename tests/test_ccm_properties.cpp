@@ -84,7 +84,7 @@ TEST_CASE("ccm: every stage's guarantees on 2,000 random segment soups", "[ccm]"
         ccm::RefineOptions refine_options;
         refine_options.min_angle_deg = kBound;
         ccm::RefineReport refine_report;
-        const ccm::Status refined = ccm::refine(refine_options, tri, refine_report);
+        const ccm::Status refined = ccm::refine_delaunay(refine_options, tri, refine_report);
         REQUIRE((refined.ok() || refined.code == ccm::StatusCode::budget_exhausted));
         ccm::ValidateOptions tri_validate;
         tri_validate.expected_area_px2 = double(w) * h;

@@ -67,7 +67,7 @@ TEST_CASE("refine leaves its mesh unchanged and its report empty on error", "[er
     report.steiner_points = 9;
     ccm::RefineOptions bad;
     bad.min_angle_deg = 75.0;  // outside [0, 60]
-    REQUIRE(ccm::refine(bad, mesh, report).code == ccm::StatusCode::invalid_argument);
+    REQUIRE(ccm::refine_delaunay(bad, mesh, report).code == ccm::StatusCode::invalid_argument);
     CHECK(mesh.vertices.size() == before.vertices.size());
     CHECK(mesh.triangles == before.triangles);  // refine works in place: the input stays as it was
     CHECK(report.steiner_points == 0);

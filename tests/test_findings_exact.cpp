@@ -94,7 +94,7 @@ TEST_CASE("findings: refine reports the triangles it leaves behind an unsplittab
     opt.min_angle_deg = 33;
     opt.use_offcentres = false;
     ccm::RefineReport rep;
-    const ccm::Status st = ccm::refine(opt, mesh, rep);
+    const ccm::Status st = ccm::refine_delaunay(opt, mesh, rep);
     INFO(st.message);
     REQUIRE(st.ok());
     CHECK(ccm::validate_triangulation(mesh).ok());

@@ -61,7 +61,7 @@ TEST_CASE("refine: a square reaches the angle bound and the area bound", "[refin
         opt.min_angle_deg = angle;
         opt.max_area_px2 = 2.0;
         ccm::RefineReport rep;
-        REQUIRE(ccm::refine(opt, mesh, rep).ok());
+        REQUIRE(ccm::refine_delaunay(opt, mesh, rep).ok());
         ccm::ValidateOptions vo;
         vo.expected_area_px2 = 100.0;
         const auto vr = ccm::validate_triangulation(mesh, vo);
@@ -100,7 +100,7 @@ TEST_CASE("refine: no Steiner points when the mesh is already good", "[refine]")
     ccm::TriangulateReport trep;
     REQUIRE(ccm::triangulate(g, {}, mesh, trep).ok());
     ccm::RefineReport rep;
-    REQUIRE(ccm::refine({}, mesh, rep).ok());
+    REQUIRE(ccm::refine_delaunay({}, mesh, rep).ok());
     CHECK(rep.steiner_points == 0);
     CHECK(mesh.triangles.size() == 1);
 }
@@ -117,7 +117,7 @@ TEST_CASE("refine: a small input angle is left alone without ping-pong", "[refin
     ccm::RefineOptions opt;
     opt.min_angle_deg = 25;
     ccm::RefineReport rep;
-    REQUIRE(ccm::refine(opt, mesh, rep).ok());
+    REQUIRE(ccm::refine_delaunay(opt, mesh, rep).ok());
     CHECK(ccm::validate_triangulation(mesh).ok());
     CHECK(rep.triangles_below_bound_not_at_small_input_angle == 0);
     CHECK(rep.triangles_below_bound > 0);  // the 5 degree corner itself
@@ -130,7 +130,7 @@ TEST_CASE("refine: the budget stops refinement with a valid mesh", "[refine]") {
     opt.max_area_px2 = 0.01;
     opt.max_steiner_points = 50;
     ccm::RefineReport rep;
-    const ccm::Status st = ccm::refine(opt, mesh, rep);
+    const ccm::Status st = ccm::refine_delaunay(opt, mesh, rep);
     CHECK(st.code == ccm::StatusCode::budget_exhausted);
     CHECK(rep.budget_exhausted);
     CHECK(rep.steiner_points == 50);
@@ -145,29 +145,29 @@ TEST_CASE("refine: bad options and broken meshes are rejected", "[refine]") {
     ccm::RefineReport rep;
     ccm::RefineOptions opt;
     opt.min_angle_deg = 61;
-    CHECK(ccm::refine(opt, mesh, rep).code == ccm::StatusCode::invalid_argument);
+    CHECK(ccm::refine_delaunay(opt, mesh, rep).code == ccm::StatusCode::invalid_argument);
     opt.min_angle_deg = std::numeric_limits<double>::quiet_NaN();
-    CHECK(ccm::refine(opt, mesh, rep).code == ccm::StatusCode::invalid_argument);
+    CHECK(ccm::refine_delaunay(opt, mesh, rep).code == ccm::StatusCode::invalid_argument);
     opt = {};
     opt.max_area_px2 = -1;
-    CHECK(ccm::refine(opt, mesh, rep).code == ccm::StatusCode::invalid_argument);
+    CHECK(ccm::refine_delaunay(opt, mesh, rep).code == ccm::StatusCode::invalid_argument);
     opt = {};
     opt.min_edge_length_px = std::numeric_limits<double>::infinity();
-    CHECK(ccm::refine(opt, mesh, rep).code == ccm::StatusCode::invalid_argument);
+    CHECK(ccm::refine_delaunay(opt, mesh, rep).code == ccm::StatusCode::invalid_argument);
     ccm::TriMesh broken = mesh;
     broken.triangles[0][0] = 99;
-    CHECK(ccm::refine({}, broken, rep).code == ccm::StatusCode::invalid_argument);
+    CHECK(ccm::refine_delaunay({}, broken, rep).code == ccm::StatusCode::invalid_argument);
     broken = mesh;
     broken.neighbours[0] = {0, 0, 0};  // adjacency that does not match the edges
-    CHECK(ccm::refine({}, broken, rep).code == ccm::StatusCode::invalid_argument);
+    CHECK(ccm::refine_delaunay({}, broken, rep).code == ccm::StatusCode::invalid_argument);
     broken = mesh;
     std::swap(broken.triangles[1][0], broken.triangles[1][1]);  // a negatively oriented triangle
-    CHECK(ccm::refine({}, broken, rep).code == ccm::StatusCode::invalid_argument);
+    CHECK(ccm::refine_delaunay({}, broken, rep).code == ccm::StatusCode::invalid_argument);
     broken = mesh;
     broken.neighbours.pop_back();
-    CHECK(ccm::refine({}, broken, rep).code == ccm::StatusCode::invalid_argument);
+    CHECK(ccm::refine_delaunay({}, broken, rep).code == ccm::StatusCode::invalid_argument);
     ccm::TriMesh empty;
-    CHECK(ccm::refine({}, empty, rep).ok());
+    CHECK(ccm::refine_delaunay({}, empty, rep).ok());
 }
 
 TEST_CASE("refine: deterministic", "[refine]") {
@@ -179,8 +179,8 @@ TEST_CASE("refine: deterministic", "[refine]") {
     ccm::RefineReport qa, qb;
     ccm::RefineOptions opt;
     opt.min_angle_deg = 30;
-    ccm::refine(opt, a, qa);
-    ccm::refine(opt, b, qb);
+    ccm::refine_delaunay(opt, a, qa);
+    ccm::refine_delaunay(opt, b, qb);
     REQUIRE(a.vertices.size() == b.vertices.size());
     CHECK(a.triangles == b.triangles);
     bool same = true;
@@ -200,7 +200,7 @@ TEST_CASE("refine: 10,000 random unclean PSLGs refine to valid meshes within bud
         opt.max_steiner_points = 4000;
         opt.min_edge_length_px = 1e-2;
         ccm::RefineReport rep;
-        const ccm::Status st = ccm::refine(opt, mesh, rep);
+        const ccm::Status st = ccm::refine_delaunay(opt, mesh, rep);
         INFO("seed " << seed << ": " << st.message);
         REQUIRE((st.ok() || st.code == ccm::StatusCode::budget_exhausted));
         if (!st) ++exhausted;
@@ -229,7 +229,7 @@ TEST_CASE("refine: a square with a hole keeps its hole and area", "[refine]") {
     opt.min_angle_deg = 30;
     opt.max_area_px2 = 1.0;
     ccm::RefineReport rep;
-    REQUIRE(ccm::refine(opt, mesh, rep).ok());
+    REQUIRE(ccm::refine_delaunay(opt, mesh, rep).ok());
     ccm::ValidateOptions vo;
     vo.expected_area_px2 = 96.0;
     const auto vr = ccm::validate_triangulation(mesh, vo);

@@ -80,7 +80,7 @@ Status triangulate_into(const Pslg& pslg, const ccm_tri_options& o, ccm_triangul
         refine_options.max_area_px2 = o.max_area_px2;
         refine_options.max_steiner_points = static_cast<std::size_t>(o.max_steiner_points);
         RefineReport refined;
-        st = refine(refine_options, t.mesh, refined);
+        st = refine_delaunay(refine_options, t.mesh, refined);
         t.budget_exhausted = st.code == StatusCode::budget_exhausted;  // the mesh is still valid
         if (!st && !t.budget_exhausted) return st;
         t.steiner_points = refined.steiner_points;

@@ -24,8 +24,8 @@ namespace ccm {
 enum class VertexKind : std::uint8_t {
     input = 0,     ///< a vertex of the input Pslg (duplicates merged into one)
     crossing = 1,  ///< made by `triangulate` where two input segments cross
-    segment = 2,   ///< a Steiner point made by `refine` on a subsegment
-    free = 3,      ///< a Steiner point made by `refine` inside the domain
+    segment = 2,   ///< a Steiner point made by `refine_delaunay` on a subsegment
+    free = 3,      ///< a Steiner point made by `refine_delaunay` inside the domain
 };
 
 /// A triangle mesh with adjacency and per-edge constraint marks.
@@ -39,9 +39,9 @@ enum class VertexKind : std::uint8_t {
 /// * Unconstrained edges are locally Delaunay (exact incircle), so the mesh is the constrained
 ///   Delaunay triangulation of its vertices and constrained edges.
 /// * `kind` and `input_index` have one entry per vertex (they may be left empty by code that
-///   builds a TriMesh by hand; `refine` then treats every vertex as `input`).
+///   builds a TriMesh by hand; `refine_delaunay` then treats every vertex as `input`).
 ///   Vertex numbering: `triangulate` puts the distinct input vertices first, in the order of
-///   their first occurrence in Pslg::vertices, then the crossing vertices; `refine` appends its
+///   their first occurrence in Pslg::vertices, then the crossing vertices; `refine_delaunay` appends its
 ///   Steiner points. `input_index[v]` is the Pslg vertex index (first of merged duplicates) for
 ///   `input` vertices and kNoIndex otherwise.
 struct TriMesh {
@@ -149,7 +149,7 @@ struct RefineReport {
 /// left below the bound), or invalid_argument (options out of range: NaN, angle outside [0, 60],
 /// negative area or edge length; or the mesh breaks a TriMesh invariant other than Delaunay —
 /// it is validated first, so a hand-made broken mesh gives an error, never a crash).
-Status refine(const RefineOptions& options, TriMesh& mesh, RefineReport& report);
+Status refine_delaunay(const RefineOptions& options, TriMesh& mesh, RefineReport& report);
 
 /// Options for `validate_triangulation`.
 struct ValidateOptions {

@@ -179,7 +179,7 @@ Status build_mesh(const TriangleInput& in, const Switches& sw, TriMesh& initial,
             // 10,000 random segments at -q20.7: ~31 Steiner points per vertex) finishes here too.
             ropt.max_steiner_points = sw.max_steiner ? sw.max_steiner
                                                      : std::max<std::size_t>(1000000, 100 * mesh.vertices.size());
-            result = refine(ropt, mesh, rr);
+            result = refine_delaunay(ropt, mesh, rr);
             refine_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
             if (!result && result.code != StatusCode::budget_exhausted) return result;
         }

@@ -105,7 +105,7 @@ Status triangulate_densified(const ImageView& gray, const PipelineOptions& optio
     if (faces == 0 || options.error.triangles_per_face <= 0) return Status::success();
     TriMesh plain = result.triangles;
     RefineReport plain_report;
-    st = refine(options.refine, plain, plain_report);
+    st = refine_delaunay(options.refine, plain, plain_report);
     if (!st && st.code != StatusCode::budget_exhausted) return stage_error("refine", st);
     const double wanted = options.error.triangles_per_face * static_cast<double>(faces) -
                           static_cast<double>(plain.triangles.size());
@@ -262,7 +262,7 @@ Status triangulation_stage(const ImageView& gray_view, const PipelineOptions& op
         if (!st) return stage_error("triangulate", st);
     }
     const Clock::time_point t_refine = Clock::now();
-    st = refine(pipeline_refine_options(options, result), result.triangles, result.refine_report);
+    st = refine_delaunay(pipeline_refine_options(options, result), result.triangles, result.refine_report);
     if (st.code == StatusCode::budget_exhausted) {
         result.refine_budget_exhausted = true;  // the mesh is valid, only some angles are worse
     } else if (!st) {

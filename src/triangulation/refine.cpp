@@ -540,7 +540,7 @@ struct Refiner {
 
 }  // namespace
 
-Status refine(const RefineOptions& options, TriMesh& mesh, RefineReport& report) {
+Status refine_delaunay(const RefineOptions& options, TriMesh& mesh, RefineReport& report) {
     report = RefineReport{};
     if (!(options.min_angle_deg >= 0 && options.min_angle_deg <= 60))
         return Status::error(StatusCode::invalid_argument, "refine: min_angle_deg must be in [0, 60]");

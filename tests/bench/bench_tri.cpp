@@ -104,7 +104,7 @@ Run run(const ccm::Pslg& g, double angle, int repeats) {
         if (st && angle > 0) {
             ccm::RefineOptions ro;
             ro.min_angle_deg = angle;
-            st = ccm::refine(ro, mesh, rr);
+            st = ccm::refine_delaunay(ro, mesh, rr);
         }
         const double t2 = now_ms();
         cdt.push_back(t1 - t0);

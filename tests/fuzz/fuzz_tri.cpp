@@ -78,7 +78,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         ropt.max_steiner_points = 300;
         ropt.use_offcentres = (switches & 8u) != 0;
         ccm::RefineReport rr;
-        const ccm::Status rs = ccm::refine(ropt, mesh, rr);
+        const ccm::Status rs = ccm::refine_delaunay(ropt, mesh, rr);
         FUZZ_REQUIRE(rs.ok() || rs.code == ccm::StatusCode::budget_exhausted, "refine: ok or budget_exhausted");
         require_valid(mesh, "refine: a valid triangulation");
     }
