@@ -538,10 +538,9 @@ struct Refiner {
     }
 };
 
-}  // namespace
-
-Status refine_delaunay(const RefineOptions& options, TriMesh& mesh, RefineReport& report) {
-    report = RefineReport{};
+// Step 0: the options in range and the mesh a valid triangulation (checked first, so a hand-made
+// broken mesh gives an error, never a crash).
+Status check_refine_input(const RefineOptions& options, const TriMesh& mesh) {
     if (!(options.min_angle_deg >= 0 && options.min_angle_deg <= 60))
         return Status::error(StatusCode::invalid_argument, "refine: min_angle_deg must be in [0, 60]");
     if (!(options.max_area_px2 >= 0) || !std::isfinite(options.max_area_px2))
@@ -568,8 +567,11 @@ Status refine_delaunay(const RefineOptions& options, TriMesh& mesh, RefineReport
         const TriangulationReport vr = validate_triangulation(mesh, vo);
         if (!vr.ok()) return Status::error(StatusCode::invalid_argument, "refine: the input mesh is not a valid triangulation: " + vr.first_problem());
     }
+    return Status::success();
+}
 
-    Refiner r;
+// Step 1: the bounds as the refinement tests them (squared cosines, the off-centre height).
+void configure(Refiner& r, const RefineOptions& options, std::size_t nv, RefineReport& report) {
     r.opt = options;
     r.report = &report;
     const double alpha = options.min_angle_deg * kPi / 180.0;
@@ -587,9 +589,15 @@ Status refine_delaunay(const RefineOptions& options, TriMesh& mesh, RefineReport
     r.off_constant = alpha > 0 ? kOffCentreFactor * std::cos(alpha / 2) / std::sin(alpha / 2) : 1e300;
     r.min_edge2 = options.min_edge_length_px * options.min_edge_length_px;
     r.budget = options.max_steiner_points ? options.max_steiner_points : 20 * nv + 10000;
+}
 
+// Step 2: the caller's arrays moved into the work structure, the vertex kinds and the input
+// segments found.
+void take_mesh(Refiner& r, TriMesh& mesh) {
+    const std::size_t nv = mesh.vertices.size(), nt = mesh.triangles.size();
     Work& w = r.w;
-    // Work in place on the caller's arrays (moved in, moved back below; nothing fails after this).
+    // Work in place on the caller's arrays (moved in, moved back by give_back; nothing fails after
+    // this).
     w.points = std::move(mesh.vertices);
     w.tri = std::move(mesh.triangles);
     w.nbr = std::move(mesh.neighbours);
@@ -608,7 +616,13 @@ Status refine_delaunay(const RefineOptions& options, TriMesh& mesh, RefineReport
         for (int k = 0; k < 3; ++k) w.vertex_triangle[w.tri[t][k]] = t;
     r.kind = mesh.kind.empty() ? std::vector<VertexKind>(nv, VertexKind::input) : mesh.kind;
     r.find_segments();
+}
 
+// Step 3: split encroached subsegments and bad triangles, shortest shortest-edge first, until
+// none is left or the budget runs out.
+void run_refinement(Refiner& r, const RefineOptions& options, RefineReport& report) {
+    Work& w = r.w;
+    const std::size_t nt = w.tri.size();
     if (options.min_angle_deg > 0 || options.max_area_px2 > 0) {
         for (std::uint32_t t = 0; t < nt; ++t)
             for (int k = 0; k < 3; ++k)
@@ -626,8 +640,12 @@ Status refine_delaunay(const RefineOptions& options, TriMesh& mesh, RefineReport
             r.refine_triangle(b.t);
         }
     }
+}
 
-    // Statistics.
+// Step 4: the statistics of the final mesh: its angle range and every triangle left below the
+// bound, with the reason.
+void measure(Refiner& r, RefineReport& report) {
+    Work& w = r.w;
     std::sort(r.given_up.begin(), r.given_up.end());
     // The smallest angle of a triangle is opposite its shortest edge and the largest opposite its
     // longest: track their cosines (law of cosines, one sqrt each) and take acos once at the end.
@@ -676,8 +694,11 @@ Status refine_delaunay(const RefineOptions& options, TriMesh& mesh, RefineReport
         report.min_angle_deg = std::acos(std::min(1.0, std::max(-1.0, max_cos_small))) * 180.0 / kPi;
         report.max_angle_deg = std::acos(std::min(1.0, std::max(-1.0, min_cos_large))) * 180.0 / kPi;
     }
+}
 
-    // Write back; the original vertex ids are unchanged, Steiner points appended.
+// Step 5: the arrays moved back; the original vertex ids are unchanged, Steiner points appended.
+void give_back(Refiner& r, std::size_t nv, TriMesh& mesh) {
+    Work& w = r.w;
     const std::size_t final_vertices = w.points.size();
     mesh.vertices = std::move(w.points);
     mesh.triangles = std::move(w.tri);
@@ -691,7 +712,21 @@ Status refine_delaunay(const RefineOptions& options, TriMesh& mesh, RefineReport
         for (std::size_t v = 0; v < nv; ++v) mesh.input_index[v] = static_cast<std::uint32_t>(v);
     }
     mesh.input_index.resize(final_vertices, kNoIndex);
+}
 
+}  // namespace
+
+Status refine_delaunay(const RefineOptions& options, TriMesh& mesh, RefineReport& report) {
+    report = RefineReport{};
+    const Status st = check_refine_input(options, mesh);
+    if (!st) return st;
+    const std::size_t nv = mesh.vertices.size();
+    Refiner r;
+    configure(r, options, nv, report);
+    take_mesh(r, mesh);  // nothing fails from here on
+    run_refinement(r, options, report);
+    measure(r, report);
+    give_back(r, nv, mesh);
     if (report.budget_exhausted)
         return Status::error(StatusCode::budget_exhausted, "refine: the Steiner-point budget of " + std::to_string(r.budget) +
                                                                " was exhausted; " + std::to_string(report.triangles_below_bound) +
