@@ -304,13 +304,10 @@ Status Builder::insert_segment(std::uint32_t a, std::uint32_t b, std::uint32_t o
 
 namespace {
 
-// The steps of triangulate; may leave `mesh` half-built when a step fails (triangulate clears it).
-Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, TriMesh& mesh,
-                           TriangulateReport& report) {
-    mesh = TriMesh{};
-    report = TriangulateReport{};
+// Step 0: sizes within the limits, coordinates finite and small enough for the exact
+// predicates, segment indices in range.
+Status check_triangulate_input(const Pslg& pslg, const TriangulateOptions& options) {
     const std::size_t n = pslg.vertices.size();
-    report.input_vertices = n;
     if (n > (std::size_t{1} << 30)) return Status::error(StatusCode::limit_exceeded, "triangulate: more than 2^30 vertices");
     if (pslg.segments.size() > static_cast<std::size_t>(options.limits.max_segments))
         return Status::error(StatusCode::limit_exceeded, "triangulate: " + std::to_string(pslg.segments.size()) +
@@ -330,6 +327,18 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
     for (std::size_t i = 0; i < pslg.holes.size(); ++i)
         if (!std::isfinite(pslg.holes[i].x) || !std::isfinite(pslg.holes[i].y))
             return Status::error(StatusCode::invalid_argument, "triangulate: hole " + std::to_string(i) + " has a non-finite coordinate");
+    return Status::success();
+}
+
+// The steps of triangulate; may leave `mesh` half-built when a step fails (triangulate clears it).
+Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, TriMesh& mesh,
+                           TriangulateReport& report) {
+    mesh = TriMesh{};
+    report = TriangulateReport{};
+    const std::size_t n = pslg.vertices.size();
+    report.input_vertices = n;
+    const Status checked = check_triangulate_input(pslg, options);
+    if (!checked) return checked;
 
     // 1. Merge duplicates; distinct vertices keep the order of their first occurrence.
     std::vector<std::uint32_t> order(n);
