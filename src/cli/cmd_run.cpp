@@ -579,12 +579,9 @@ bool parse_shard(const std::string& text, std::int64_t& k, std::int64_t& m) {
            k >= 1 && k <= m;
 }
 
-}  // namespace
-
-int cmd_run(int argc, char** argv) {
-    RunConfig cfg;
-    std::string input, out;
-    bool have_out = false;
+// The command line into `cfg`, `input` and `out` (have_out when -o was given); -1 when it
+// parses, else the exit code.
+int parse_run_args(int argc, char** argv, RunConfig& cfg, std::string& input, std::string& out, bool& have_out) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (is_help(argv[i])) return print_help(kHelpRun);
@@ -712,6 +709,49 @@ int cmd_run(int argc, char** argv) {
         if (rc != -1) return rc;
     }
     if (input.empty()) return usage_error(kName, "no IMAGE given");
+    return -1;
+}
+
+// A directory of images: each one run into `dir_out` (or "."), this shard's share only.
+int run_directory(const std::string& input, const std::string& dir_out, bool have_out, const RunConfig& cfg) {
+    std::error_code ec;
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(input, ec)) {
+        if (e.is_regular_file(ec) && is_image_name(e.path().filename().string()))
+            files.push_back(e.path().string());
+    }
+    if (ec) return fail(kName, Status::error(StatusCode::io_error, input + ": " + ec.message()));
+    std::sort(files.begin(), files.end());
+    if (!cfg.html_path.empty()) return usage_error(kName, "--html takes a single IMAGE, not a directory");
+    if (files.empty())
+        return fail(kName, Status::error(StatusCode::invalid_argument, input + ": no images in it"));
+    const std::string dir = have_out ? dir_out : std::string(".");
+    if (Status made = ensure_directory(dir); !made) return fail(kName, made);
+    if (cfg.shard_m > 1) {
+        // Shard K of M: the images at positions K-1, K-1+M, ... of the sorted list, so the
+        // M shards partition the directory and each gets a spread of sizes.
+        std::vector<std::string> mine;
+        for (std::size_t i = static_cast<std::size_t>(cfg.shard_k - 1); i < files.size();
+             i += static_cast<std::size_t>(cfg.shard_m))
+            mine.push_back(files[i]);
+        files.swap(mine);
+        if (files.empty()) return kExitOk;  // more shards than images: nothing to do here
+    }
+    const int failed = run_all(files, dir, cfg, cfg.jobs);
+    if (failed > 0) {
+        std::fprintf(stderr, "ccm run: %d of %zu images failed\n", failed, files.size());
+        return kExitFailure;
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+int cmd_run(int argc, char** argv) {
+    RunConfig cfg;
+    std::string input, out;
+    bool have_out = false;
+    if (const int rc = parse_run_args(argc, argv, cfg, input, out, have_out); rc != -1) return rc;
     // The graph's vertex clearance may not exceed r = cut_fraction * eps (PslgOptions).
     PipelineOptions& po = cfg.pipeline;
     po.pslg.vertex_clearance_px =
@@ -736,36 +776,7 @@ int cmd_run(int argc, char** argv) {
     }
 
     std::error_code ec;
-    if (std::filesystem::is_directory(input, ec)) {
-        std::vector<std::string> files;
-        for (const auto& e : std::filesystem::directory_iterator(input, ec)) {
-            if (e.is_regular_file(ec) && is_image_name(e.path().filename().string()))
-                files.push_back(e.path().string());
-        }
-        if (ec) return fail(kName, Status::error(StatusCode::io_error, input + ": " + ec.message()));
-        std::sort(files.begin(), files.end());
-        if (!cfg.html_path.empty()) return usage_error(kName, "--html takes a single IMAGE, not a directory");
-        if (files.empty())
-            return fail(kName, Status::error(StatusCode::invalid_argument, input + ": no images in it"));
-        const std::string dir = have_out ? out : std::string(".");
-        if (Status made = ensure_directory(dir); !made) return fail(kName, made);
-        if (cfg.shard_m > 1) {
-            // Shard K of M: the images at positions K-1, K-1+M, ... of the sorted list, so the
-            // M shards partition the directory and each gets a spread of sizes.
-            std::vector<std::string> mine;
-            for (std::size_t i = static_cast<std::size_t>(cfg.shard_k - 1); i < files.size();
-                 i += static_cast<std::size_t>(cfg.shard_m))
-                mine.push_back(files[i]);
-            files.swap(mine);
-            if (files.empty()) return kExitOk;  // more shards than images: nothing to do here
-        }
-        const int failed = run_all(files, dir, cfg, cfg.jobs);
-        if (failed > 0) {
-            std::fprintf(stderr, "ccm run: %d of %zu images failed\n", failed, files.size());
-            return kExitFailure;
-        }
-        return kExitOk;
-    }
+    if (std::filesystem::is_directory(input, ec)) return run_directory(input, out, have_out, cfg);
     const std::string prefix = have_out ? out : stem_of(input);
     if (Status made = ensure_parent_directory(prefix); !made) return fail(kName, made);
     return emit(run_one(input, prefix, cfg), cfg) ? kExitOk : kExitFailure;
