@@ -112,7 +112,7 @@ std::size_t check_vertex_optimisation(const ccm::Image& img, std::size_t count) 
     opt.error.vertex_sweeps = 0;
     ccm::PipelineResult r;
     REQUIRE(ccm::run_pipeline(img.view(), opt, r).ok());
-    REQUIRE(r.validation.ok);
+    REQUIRE(r.validation.ok());
     ccm::PolygonMoments moments = gray_moments(img);
     const double before = mean_colour_re(r.polygons, moments);
     ccm::PolygonMesh mesh = r.polygons, again = r.polygons;
@@ -128,8 +128,8 @@ std::size_t check_vertex_optimisation(const ccm::Image& img, std::size_t count) 
     if (report.moves > 0) CHECK(after < before);
     const ccm::ConvexMeshReport v =
         ccm::validate_convex_mesh(mesh, img.width, img.height, &r.graph, opt.merge.min_angle_deg);
-    INFO(v.message);
-    CHECK(v.ok);
+    INFO(v.first_problem());
+    CHECK(v.ok());
     CHECK(mesh.faces == r.polygons.faces);
     CHECK(mesh.constrained_edges == r.polygons.constrained_edges);
     REQUIRE(again.vertices.size() == mesh.vertices.size());
@@ -229,7 +229,7 @@ TEST_CASE("error mesh: seeded random images keep every guarantee and beat the pa
         const ccm::Status st = ccm::run_pipeline(img.view(), error_options({target}), e);
         INFO("trial " << trial << ": " << st.message);
         REQUIRE(st.ok());
-        REQUIRE(e.validation.ok);
+        REQUIRE(e.validation.ok());
         if (e.polygons.faces.size() == target) ++reached;
         // The same count for both objectives: faithful stopped at `target` too.
         faithful.merge.target_faces = target;
@@ -282,7 +282,7 @@ TEST_CASE("error mesh: hostile counts and options", "[error_mesh]") {
         const ccm::Status st = ccm::run_pipeline(img.view(), opt, r);
         INFO("N = " << n << ": " << st.message);
         REQUIRE(st.ok());
-        CHECK(r.validation.ok);
+        CHECK(r.validation.ok());
         if (n == 1) CHECK(r.error_report.stuck == (r.polygons.faces.size() > 1));
         if (n > 1000) CHECK(r.polygons.faces.size() == r.triangles.triangles.size());
     }

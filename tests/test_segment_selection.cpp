@@ -83,7 +83,7 @@ TEST_CASE("min_contrast: faint segments leave G, the kept ones are covered and v
     o.error.min_contrast = 20.0;
     PipelineResult sel;
     REQUIRE(run_pipeline(img.view(), o, sel).ok());
-    REQUIRE(sel.validation.ok);  // G of the kept segments, within eps of the mesh
+    REQUIRE(sel.validation.ok());  // G of the kept segments, within eps of the mesh
     CHECK(sel.dropped_segments.size() > 10);
     CHECK(sel.segments.size() + sel.dropped_segments.size() == all.segments.size());
     REQUIRE(sel.dropped_segment_indices.size() == sel.dropped_segments.size());

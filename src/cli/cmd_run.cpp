@@ -183,6 +183,7 @@ std::string json_summary(const std::string& path, const PipelineResult& r, const
     j.key("graph_edges").value(static_cast<std::int64_t>(r.graph.segments.size()));
     j.key("triangles").value(static_cast<std::int64_t>(r.triangles.triangles.size()));
     j.key("steiner_points").value(static_cast<std::int64_t>(r.refine_report.steiner_points));
+    j.key("pslg_budget_exhausted").value(r.pslg_budget_exhausted);
     j.key("refine_budget_exhausted").value(r.refine_budget_exhausted);
     j.key("faces").value(static_cast<std::int64_t>(r.polygons.faces.size()));
     j.key("vertices").value(static_cast<std::int64_t>(r.polygons.vertices.size()));
@@ -221,7 +222,7 @@ std::string json_summary(const std::string& path, const PipelineResult& r, const
     }
     j.key("options").begin_object();
     j.key("min_distance_px").value(cfg.pipeline.pslg.min_distance_px);
-    j.key("min_angle_deg").value(cfg.pipeline.refine.min_angle_deg);
+    j.key("min_angle_deg").value(cfg.pipeline.min_angle_deg);
     j.key("graph_angle_deg").value(cfg.pipeline.pslg.min_graph_angle_deg);
     j.key("perturb").value(cfg.pipeline.merge.perturb);
     j.key("lsd_scale").value(cfg.pipeline.lsd.scale);
@@ -391,10 +392,10 @@ void print_report(std::string& out, const std::string& path, const PipelineResul
     const MergeReport& m = r.merge_report;
     appendf(out, "  lsd          %8.2f ms  %zu segments\n", r.time_ms.lsd, r.segments.size());
     appendf(out, "  pslg         %8.2f ms  %zu vertices, %zu edges (%zu T-, %zu L-junctions, %zu "
-                "crossings split, %zu cut)\n",
+                "crossings split, %zu cut)%s\n",
                 r.time_ms.pslg, r.graph.vertices.size(), r.graph.segments.size(),
                 r.pslg_report.t_junctions, r.pslg_report.l_junctions, r.pslg_report.crossings_split,
-                r.pslg_report.crossings_cut);
+                r.pslg_report.crossings_cut, r.pslg_budget_exhausted ? ", budget exhausted" : "");
     appendf(out, "  triangulate  %8.2f ms  %zu triangles, %zu Steiner points (refine %.2f ms), min "
                 "angle %.2f deg%s\n",
                 r.time_ms.triangulate, r.triangles.triangles.size(), r.refine_report.steiner_points,
@@ -607,13 +608,9 @@ bool parse_shard(const std::string& text, std::int64_t& k, std::int64_t& m) {
            k >= 1 && k <= m;
 }
 
-}  // namespace
-
-int cmd_run(int argc, char** argv) {
-    RunConfig cfg;
-    cfg.pipeline.threads = default_threads();
-    std::string input, out;
-    bool have_out = false;
+// The command line into `cfg`, `input` and `out` (have_out when -o was given); -1 when it
+// parses, else the exit code.
+int parse_run_args(int argc, char** argv, RunConfig& cfg, std::string& input, std::string& out, bool& have_out) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (is_help(argv[i])) return print_help(kHelpRun);
@@ -654,8 +651,7 @@ int cmd_run(int argc, char** argv) {
             rc = need_double(p.pslg.min_distance_px, 1e-3, 1e3);
             p.merge.perturb_distance_px = p.pslg.min_distance_px;
         } else if (a == "--min-angle") {
-            rc = need_double(p.refine.min_angle_deg, 0.0, 45.0);
-            p.merge.min_angle_deg = p.refine.min_angle_deg;
+            rc = need_double(p.min_angle_deg, 0.0, 45.0);
         } else if (a == "--graph-angle") {
             rc = need_double(p.pslg.min_graph_angle_deg, 1.0, 90.0);
         } else if (a == "--cut-fraction") {
@@ -757,6 +753,50 @@ int cmd_run(int argc, char** argv) {
         if (rc != -1) return rc;
     }
     if (input.empty()) return usage_error(kName, "no IMAGE given");
+    return -1;
+}
+
+// A directory of images: each one run into `dir_out` (or "."), this shard's share only.
+int run_directory(const std::string& input, const std::string& dir_out, bool have_out, const RunConfig& cfg) {
+    std::error_code ec;
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(input, ec)) {
+        if (e.is_regular_file(ec) && is_image_name(e.path().filename().string()))
+            files.push_back(e.path().string());
+    }
+    if (ec) return fail(kName, Status::error(StatusCode::io_error, input + ": " + ec.message()));
+    std::sort(files.begin(), files.end());
+    if (!cfg.html_path.empty()) return usage_error(kName, "--html takes a single IMAGE, not a directory");
+    if (files.empty())
+        return fail(kName, Status::error(StatusCode::invalid_argument, input + ": no images in it"));
+    const std::string dir = have_out ? dir_out : std::string(".");
+    if (Status made = ensure_directory(dir); !made) return fail(kName, made);
+    if (cfg.shard_m > 1) {
+        // Shard K of M: the images at positions K-1, K-1+M, ... of the sorted list, so the
+        // M shards partition the directory and each gets a spread of sizes.
+        std::vector<std::string> mine;
+        for (std::size_t i = static_cast<std::size_t>(cfg.shard_k - 1); i < files.size();
+             i += static_cast<std::size_t>(cfg.shard_m))
+            mine.push_back(files[i]);
+        files.swap(mine);
+        if (files.empty()) return kExitOk;  // more shards than images: nothing to do here
+    }
+    const int failed = run_all(files, dir, cfg, cfg.jobs);
+    if (failed > 0) {
+        std::fprintf(stderr, "ccm run: %d of %zu images failed\n", failed, files.size());
+        return kExitFailure;
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+int cmd_run(int argc, char** argv) {
+    RunConfig cfg;
+    cfg.pipeline.threads = default_threads();
+    std::string input, out;
+    bool have_out = false;
+    if (const int rc = parse_run_args(argc, argv, cfg, input, out, have_out); rc != -1) return rc;
     // The graph's vertex clearance may not exceed r = cut_fraction * eps (PslgOptions).
     PipelineOptions& po = cfg.pipeline;
     po.pslg.vertex_clearance_px =
@@ -781,36 +821,7 @@ int cmd_run(int argc, char** argv) {
     }
 
     std::error_code ec;
-    if (std::filesystem::is_directory(input, ec)) {
-        std::vector<std::string> files;
-        for (const auto& e : std::filesystem::directory_iterator(input, ec)) {
-            if (e.is_regular_file(ec) && is_image_name(e.path().filename().string()))
-                files.push_back(e.path().string());
-        }
-        if (ec) return fail(kName, Status::error(StatusCode::io_error, input + ": " + ec.message()));
-        std::sort(files.begin(), files.end());
-        if (!cfg.html_path.empty()) return usage_error(kName, "--html takes a single IMAGE, not a directory");
-        if (files.empty())
-            return fail(kName, Status::error(StatusCode::invalid_argument, input + ": no images in it"));
-        const std::string dir = have_out ? out : std::string(".");
-        if (Status made = ensure_directory(dir); !made) return fail(kName, made);
-        if (cfg.shard_m > 1) {
-            // Shard K of M: the images at positions K-1, K-1+M, ... of the sorted list, so the
-            // M shards partition the directory and each gets a spread of sizes.
-            std::vector<std::string> mine;
-            for (std::size_t i = static_cast<std::size_t>(cfg.shard_k - 1); i < files.size();
-                 i += static_cast<std::size_t>(cfg.shard_m))
-                mine.push_back(files[i]);
-            files.swap(mine);
-            if (files.empty()) return kExitOk;  // more shards than images: nothing to do here
-        }
-        const int failed = run_all(files, dir, cfg, cfg.jobs);
-        if (failed > 0) {
-            std::fprintf(stderr, "ccm run: %d of %zu images failed\n", failed, files.size());
-            return kExitFailure;
-        }
-        return kExitOk;
-    }
+    if (std::filesystem::is_directory(input, ec)) return run_directory(input, out, have_out, cfg);
     const std::string prefix = have_out ? out : stem_of(input);
     if (Status made = ensure_parent_directory(prefix); !made) return fail(kName, made);
     return emit(run_one(input, prefix, cfg), cfg) ? kExitOk : kExitFailure;

@@ -200,7 +200,7 @@ Status build_mesh(const Pslg& start, const TriangulateOptions& topt, const Switc
     // The automatic budget scales with the input so that what Triangle finishes (e.g. 10,000
     // random segments at -q20.7: ~31 Steiner points per vertex) finishes here too.
     ropt.max_steiner_points = sw.max_steiner ? sw.max_steiner : std::max<std::size_t>(1000000, 100 * mesh.vertices.size());
-    const Status result = refine(ropt, mesh, rr);
+    const Status result = refine_delaunay(ropt, mesh, rr);
     refine_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
     return result;
 }

@@ -6,6 +6,7 @@
 
 #include "cli/cli.hpp"
 
+#include "ccm/core.hpp"
 #include "ccm/io.hpp"
 
 #include <algorithm>

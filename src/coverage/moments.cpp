@@ -60,9 +60,7 @@ Status PolygonMoments::reset(std::vector<float> samples, std::int32_t channels, 
 
 void PolygonMoments::add(const Vec2* pts, std::size_t n, double* m) {
     if (n < 3 || channels_ == 0) return;
-    double twice_area = 0;
-    for (std::size_t i = 1; i + 1 < n; ++i) twice_area += cross(pts[i] - pts[0], pts[i + 1] - pts[0]);
-    const double sign = twice_area < 0 ? -1.0 : 1.0;
+    const double sign = twice_signed_area(pts, n) < 0 ? -1.0 : 1.0;
     std::vector<raster::Cell>& cells = scratch_->cells;
     std::vector<raster::Run>& runs = scratch_->runs;
     cells.clear();

@@ -7,7 +7,7 @@
 
 #include "lsd/lsd_internal.hpp"
 
-#include "ccm/io.hpp"
+#include "ccm/core.hpp"
 
 #include <cmath>
 #include <string>
@@ -122,7 +122,7 @@ struct Thresholds {
 
 Thresholds thresholds_of(const LsdOptions& o, std::int32_t w, std::int32_t h) {
     Thresholds t;
-    t.prec = lsd::kPi * o.angle_tolerance_deg / 180.0;
+    t.prec = kPi * o.angle_tolerance_deg / 180.0;
     t.p = o.angle_tolerance_deg / 180.0;
     t.cos_prec = std::cos(t.prec);
     t.rho = o.quant / std::sin(t.prec);

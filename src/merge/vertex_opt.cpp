@@ -202,8 +202,8 @@ private:
             if (!(orient2d(u, p, v) > 0) || !(orient2d(uu, u, p) > 0) || !(orient2d(p, v, vv) > 0))
                 return false;
             const auto kept = [&](Vec2 a, Vec2 b, Vec2 cc, Vec2 na, Vec2 nb, Vec2 nc) {
-                return merge_detail::corner_angle(na, nb, nc) >=
-                       std::min(bound_rad_, merge_detail::corner_angle(a, b, cc));
+                return corner_angle(na, nb, nc) >=
+                       std::min(bound_rad_, corner_angle(a, b, cc));
             };
             if (!kept(u, old, v, u, p, v) || !kept(uu, u, old, uu, u, p) || !kept(old, v, vv, p, v, vv))
                 return false;

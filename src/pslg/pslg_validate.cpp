@@ -13,19 +13,16 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace ccm {
 namespace pslg_detail {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kAngleTolRad = 1e-9;
 constexpr double kDistTolPx = 1e-6;
-constexpr std::size_t kMaxProblems = 20;
 
-void note(PslgReport& rep, const std::string& what) {
-    if (rep.problems.size() < kMaxProblems) rep.problems.push_back(what);
-}
+void note(PslgReport& rep, std::string what) { rep.add_problem(std::move(what)); }
 
 std::string pt(Vec2 p) { return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")"; }
 
@@ -71,12 +68,12 @@ double max_distance_to_graph(const Pslg& g, Grid& grid, Vec2 a, Vec2 b, double e
     double lo = 0.0;
     double hi = eps + kDistTolPx;
     // Most segments are edges of G (distance ~0): try that first, it saves most of the steps.
-    // The 1e-6 px radius of that first try is kDistTolPx on purpose: a distance below the
-    // validator's tolerance is reported as "on G" (docs/pslg.md#constants).
-    if (covered && covered_within(g, near, a, u, len, 1e-6, iv)) {
-        hi = 1e-6;
+    // The radius of that first try is kDistTolPx on purpose: a distance below the validator's
+    // tolerance is reported as "on G" (docs/pslg.md#constants).
+    if (covered && covered_within(g, near, a, u, len, kDistTolPx, iv)) {
+        hi = kDistTolPx;
     } else if (covered) {
-        lo = 1e-6;
+        lo = kDistTolPx;
     }
     if (!covered) {
         if (!covered_within(g, near, a, u, len, pad, iv)) return pad;
@@ -141,7 +138,6 @@ using namespace pslg_detail;
 PslgReport validate_pslg_corner_frame(const Pslg& g, int width, int height, const PslgOptions& options,
                                       const std::vector<SegmentEnds>& segments) {
     PslgReport rep;
-    rep.validated = true;
     rep.input_segments = segments.size();
     if (width <= 0 || height <= 0) {
         ++rep.outside_vertices;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace ccm {
 namespace {
@@ -18,9 +19,7 @@ namespace {
 int next3(int i) { return i == 2 ? 0 : i + 1; }
 int prev3(int i) { return i == 0 ? 2 : i - 1; }
 
-void note(TriangulationReport& r, const std::string& text) {
-    if (r.first_problem.empty()) r.first_problem = text;
-}
+void note(TriangulationReport& r, std::string text) { r.add_problem(std::move(text)); }
 
 }  // namespace
 
@@ -30,7 +29,7 @@ std::array<double, 3> triangle_angles_deg(const TriMesh& mesh, std::size_t t) {
     for (int k = 0; k < 3; ++k) {
         const Vec2 p = mesh.vertices[v[k]], a = mesh.vertices[v[next3(k)]], b = mesh.vertices[v[prev3(k)]];
         const Vec2 u = a - p, w = b - p;
-        out[k] = std::atan2(std::fabs(cross(u, w)), dot(u, w)) * (180.0 / 3.14159265358979323846);
+        out[k] = vector_angle(u, w) * (180.0 / kPi);
     }
     return out;
 }

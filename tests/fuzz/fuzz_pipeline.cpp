@@ -33,8 +33,7 @@ ccm::PipelineOptions read_options(ccm::fuzz::ByteReader& b) {
     o.pslg.cut_fraction = b.range(0.05, 0.95);
     o.pslg.vertex_clearance_px = b.range(0.01, 1.0) * o.pslg.cut_fraction * eps;  // in (0, r]
     const double angle = b.range(0.0, 34.0);
-    o.refine.min_angle_deg = angle;
-    o.merge.min_angle_deg = angle;
+    o.min_angle_deg = angle;
     const std::uint8_t steiner = b.byte();
     o.refine.max_steiner_points = steiner == 255 ? 0 : 8u * steiner;  // 0: automatic
     const std::uint8_t flags = b.byte();
@@ -76,9 +75,9 @@ void require_stage_guarantees(const ccm::PipelineOptions& o, const ccm::Pipeline
     if (!g.ok()) std::fprintf(stderr, "fuzz: validate_pslg failed\n");
     FUZZ_REQUIRE(g.ok(), "pslg: G is planar, clean and covers the segments");
     const ccm::TriangulationReport t = ccm::validate_triangulation(r.triangles);
-    if (!t.ok()) std::fprintf(stderr, "fuzz: %s\n", t.first_problem.c_str());
+    if (!t.ok()) std::fprintf(stderr, "fuzz: %s\n", t.first_problem().c_str());
     FUZZ_REQUIRE(t.ok(), "refine: a valid constrained Delaunay triangulation");
-    FUZZ_REQUIRE(r.validation.ok, "merge: a valid convex mesh (validate_convex_mesh)");
+    FUZZ_REQUIRE(r.validation.ok(), "merge: a valid convex mesh (validate_convex_mesh)");
     if (o.fit_colors) {
         FUZZ_REQUIRE(std::isfinite(r.nrms) && r.nrms >= 0.0, "nRMS finite");
         FUZZ_REQUIRE(r.fit.colors.size() == r.polygons.faces.size() * std::size_t(r.fit.channels), "a colour per face");
