@@ -36,6 +36,9 @@ enum class Method {
 
 /// Whether LSD reads the colours of a colour image (LsdOptions::color_gradient, Di Zenzo's
 /// colour gradient; docs/lsd.md#colour-edges) or its gray version. No effect on gray input.
+/// Off by default for both objectives: on photographs the colour gradient adds segments that
+/// raise the error more often than they lower it (docs/lsd.md#colour-edges, measured); it is for
+/// images whose boundaries are colour edges (graphics, maps, synthetic partitions).
 enum class ColorEdges {
     automatic,  ///< on for the error objective, off for the faithful one (the paper's gray LSD)
     on,
@@ -55,7 +58,7 @@ struct PipelineOptions {
     double min_angle_deg = 20.0;
     VoronoiOptions voronoi;  ///< Method::voronoi only (its target_faces is the face count)
     LsdOptions lsd;  ///< its color_gradient is set from color_edges
-    ColorEdges color_edges = ColorEdges::automatic;
+    ColorEdges color_edges = ColorEdges::off;
     PslgOptions pslg;
     TriangulateOptions triangulate;
     RefineOptions refine;

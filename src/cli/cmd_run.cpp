@@ -76,7 +76,7 @@ const char* const kHelpRun =
     "                       differ by less than C gray levels (listed in PREFIX.json)  (0)\n"
     "  --color-edges E      colour input: LSD on the colour gradient (Di Zenzo) to find\n"
     "                       edges between colours of equal luminance: on, off, or auto\n"
-    "                       (on for --objective error, off for faithful)         (auto)\n"
+    "                       (on for --objective error, off for faithful)          (off)\n"
     "  --no-perturb         no perturbation pass in the merge\n"
     "  --max-steiner N      Steiner-point budget of the refinement (0: automatic)  (0)\n"
     "  --lsd-scale S        LSD: image scale before detection                     (0.8)\n"

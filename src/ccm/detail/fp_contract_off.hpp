@@ -1,7 +1,7 @@
 // ccm/detail/fp_contract_off.hpp — no fused multiply-add in ccm's own code, whatever the flags.
 //
 // Every .cpp file of ccm includes this header FIRST (before any other #include; a ctest check,
-// tests/check_fp_contract_include.cmake, enforces it), and no public header includes it: it is
+// tests/check_fp_contract_first.cmake, enforces it), and no public header includes it: it is
 // not an interface, only a switch for ccm's translation units. It lives in src/ccm/detail/
 // because it is the one private header every folder of src/ needs, and is not installed.
 //
