@@ -7,6 +7,7 @@
 #include "catch2/catch.hpp"
 
 #include "support/run_command.hpp"
+#include "support/triangle_files.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,31 +24,9 @@ namespace {
 using ccm_test::run_command;
 using ccm_test::shell_quote;
 
-std::string tri(const std::string& args) { return shell_quote(CCM_EXE) + " tri " + args; }
-
-void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-// The records of a Triangle output file after its header line, as numbers.
-std::vector<std::vector<double>> records(const std::string& path, std::vector<double>* header = nullptr) {
-    std::ifstream in(path);
-    std::vector<std::vector<double>> out;
-    std::string line;
-    bool first = true;
-    while (std::getline(in, line)) {
-        std::istringstream ls(line);
-        std::vector<double> row;
-        double v;
-        while (ls >> v) row.push_back(v);
-        if (row.empty()) continue;
-        if (first) {
-            if (header) *header = row;
-            first = false;
-            continue;
-        }
-        out.push_back(row);
-    }
-    return out;
-}
+using ccm_test::records;
+using ccm_test::tri;
+using ccm_test::write;
 
 // Triangle's example box.poly (its .poly file format page): a square with one marked vertex, one
 // marked segment on its left side, and a square hole with one marked segment.
