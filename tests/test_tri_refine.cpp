@@ -27,6 +27,7 @@ namespace {
 using ccm_test::run_command;
 using ccm_test::shell_quote;
 
+using ccm_test::kTriangleBox;
 using ccm_test::records;
 using ccm_test::tri;
 using ccm_test::write;
@@ -109,14 +110,6 @@ double smallest_angle(const Mesh& m) {
     return least;
 }
 
-// Triangle's example box.poly (its .poly page): a 3x3 square with a square hole.
-const char* const kTriangleBox =
-    "8 2 0 1\n"
-    " 1   0 0   0\n 2   0 3   0\n 3   3 0   0\n 4   3 3   33\n"
-    " 5   1 1   0\n 6   1 2   0\n 7   2 1   0\n 8   2 2   0\n"
-    "5 1\n"
-    " 1   1 2   5\n 2   5 7   0\n 3   7 8   0\n 4   8 6   10\n 5   6 5   0\n"
-    "1\n 1   1.5 1.5\n";
 
 }  // namespace
 
