@@ -224,8 +224,6 @@ Status check_error_options(const ErrorMeshOptions& o) {
     return Status::success();
 }
 
-}  // namespace
-
 // The samples the cost is measured on, channels interleaved on the 0..255 scale: gray (channel 0
 // of gray and gray+alpha) or RGB (the first three of RGB and RGBA).
 Status cost_samples(const ImageView& image, std::vector<float>& pixels, std::int32_t& channels) {
@@ -269,6 +267,8 @@ Status improve_vertices(PolygonMesh& out, PolygonMoments& raster, const ImageVie
     error_report.vertex_moves += vr.moves;
     return st;
 }
+
+}  // namespace
 
 Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOptions& merge_options,
                       const ErrorMeshOptions& options, const std::vector<std::size_t>& counts,
