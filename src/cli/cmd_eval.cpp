@@ -155,83 +155,204 @@ int eval_label_image(const std::string& image_path, const std::string& labels_pa
     return kExitOk;
 }
 
-}  // namespace
-
-int cmd_eval(int argc, char** argv) {
-    const char* const name = "eval";
-    std::vector<std::string> paths;
+// The command line of `ccm eval`.
+struct EvalArgs {
+    std::vector<std::string> paths;  ///< IMAGE [MESH.off]
     std::string prefix;
     double scale = 1.0, line_width = 1.0, stroke = 0.0;
-    bool labels = false;
+    bool labels = false;  ///< bare --labels: also write the mesh's label files
     std::string gt_path, json_path, labels_path;
     MetricsOptions mopt;
     CoverageOptions copt;
+};
+
+// A number option ("--scale 2" or "--scale=2"): -1 when it parses, else the usage error.
+int take_double(int argc, char** argv, int& i, const char* opt, double& out, const char* message) {
+    const char* value = nullptr;
+    if (!take_value(argc, argv, i, opt, value) || !parse_double(value, out)) return usage_error("eval", message);
+    return -1;
+}
+
+// Option argv[i] (advancing i past its value) into `a`: -1 when it parses, else the exit code.
+int parse_eval_option(int argc, char** argv, int& i, EvalArgs& a) {
+    const char* const name = "eval";
+    const char* arg = argv[i];
+    const char* value = nullptr;
+    if (std::strcmp(arg, "-o") == 0 || is_option(arg, "--output")) {
+        if (!take_value(argc, argv, i, std::strcmp(arg, "-o") == 0 ? "-o" : "--output", value))
+            return usage_error(name, std::string(arg) + " needs a value");
+        a.prefix = value;
+    } else if (is_option(arg, "--scale")) {
+        return take_double(argc, argv, i, "--scale", a.scale, "--scale needs a number");
+    } else if (is_option(arg, "--line-width")) {
+        return take_double(argc, argv, i, "--line-width", a.line_width, "--line-width needs a number");
+    } else if (is_option(arg, "--stroke")) {
+        return take_double(argc, argv, i, "--stroke", a.stroke, "--stroke needs a number");
+    } else if (is_option(arg, "--tolerance")) {
+        if (!take_value(argc, argv, i, "--tolerance", value) || !parse_double(value, a.copt.tiling_tolerance_px2) ||
+            a.copt.tiling_tolerance_px2 < 0)
+            return usage_error(name, "--tolerance needs a number >= 0");
+    } else if (is_option(arg, "--gt")) {
+        if (!take_value(argc, argv, i, "--gt", value)) return usage_error(name, "--gt needs a file");
+        a.gt_path = value;
+    } else if (is_option(arg, "--json")) {
+        if (!take_value(argc, argv, i, "--json", value)) return usage_error(name, "--json needs a file");
+        a.json_path = value;
+    } else if (is_option(arg, "--boundary-tolerance")) {
+        std::int64_t px = 0;
+        if (!take_value(argc, argv, i, "--boundary-tolerance", value) || !parse_int(value, px) || px < 0 || px > 64)
+            return usage_error(name, "--boundary-tolerance needs an integer in 0..64");
+        a.mopt.boundary_tolerance_px = static_cast<std::int32_t>(px);
+    } else if (std::strncmp(arg, "--labels=", 9) == 0) {
+        a.labels_path = arg + 9;
+    } else if (std::strcmp(arg, "--labels") == 0) {
+        // `--labels FILE` scores a label image; a bare `--labels` (before an option, at the end,
+        // or before the mesh) asks for the label files of the mesh.
+        if (i + 1 < argc && argv[i + 1][0] != '-' && !ends_with(argv[i + 1], ".off")) a.labels_path = argv[++i];
+        else a.labels = true;
+    } else {
+        return usage_error(name, std::string("unknown option '") + arg + "'");
+    }
+    return -1;
+}
+
+// The command line into `a`: -1 when it parses, else the exit code (help included).
+int parse_eval_args(int argc, char** argv, EvalArgs& a) {
     for (int i = 1; i < argc; ++i) {
         const char* arg = argv[i];
-        const char* value = nullptr;
         if (arg[0] != '-' || std::strcmp(arg, "-") == 0) {
-            paths.emplace_back(arg);
+            a.paths.emplace_back(arg);
         } else if (is_help(arg)) {
             return print_help(kHelpEval);
-        } else if (std::strcmp(arg, "-o") == 0 || is_option(arg, "--output")) {
-            if (!take_value(argc, argv, i, std::strcmp(arg, "-o") == 0 ? "-o" : "--output", value))
-                return usage_error(name, std::string(arg) + " needs a value");
-            prefix = value;
-        } else if (is_option(arg, "--scale")) {
-            if (!take_value(argc, argv, i, "--scale", value) || !parse_double(value, scale))
-                return usage_error(name, "--scale needs a number");
-        } else if (is_option(arg, "--line-width")) {
-            if (!take_value(argc, argv, i, "--line-width", value) || !parse_double(value, line_width))
-                return usage_error(name, "--line-width needs a number");
-        } else if (is_option(arg, "--stroke")) {
-            if (!take_value(argc, argv, i, "--stroke", value) || !parse_double(value, stroke))
-                return usage_error(name, "--stroke needs a number");
-        } else if (is_option(arg, "--tolerance")) {
-            if (!take_value(argc, argv, i, "--tolerance", value) ||
-                !parse_double(value, copt.tiling_tolerance_px2) || copt.tiling_tolerance_px2 < 0)
-                return usage_error(name, "--tolerance needs a number >= 0");
-        } else if (is_option(arg, "--gt")) {
-            if (!take_value(argc, argv, i, "--gt", value)) return usage_error(name, "--gt needs a file");
-            gt_path = value;
-        } else if (is_option(arg, "--json")) {
-            if (!take_value(argc, argv, i, "--json", value)) return usage_error(name, "--json needs a file");
-            json_path = value;
-        } else if (is_option(arg, "--boundary-tolerance")) {
-            std::int64_t px = 0;
-            if (!take_value(argc, argv, i, "--boundary-tolerance", value) || !parse_int(value, px) || px < 0 ||
-                px > 64)
-                return usage_error(name, "--boundary-tolerance needs an integer in 0..64");
-            mopt.boundary_tolerance_px = static_cast<std::int32_t>(px);
-        } else if (std::strncmp(arg, "--labels=", 9) == 0) {
-            labels_path = arg + 9;
-        } else if (std::strcmp(arg, "--labels") == 0) {
-            // `--labels FILE` scores a label image; a bare `--labels` (before an option, at the end,
-            // or before the mesh) asks for the label files of the mesh.
-            if (i + 1 < argc && argv[i + 1][0] != '-' && !ends_with(argv[i + 1], ".off")) labels_path = argv[++i];
-            else labels = true;
-        } else {
-            return usage_error(name, std::string("unknown option '") + arg + "'");
+        } else if (const int rc = parse_eval_option(argc, argv, i, a); rc != -1) {
+            return rc;
         }
     }
-    if (!labels_path.empty()) {
-        if (paths.size() != 1)
-            return usage_error(name, "with --labels FILE give only IMAGE, got " + std::to_string(paths.size()) +
-                                         " file argument(s)");
-        return eval_label_image(paths[0], labels_path, gt_path, json_path.empty() ? "-" : json_path, mopt);
-    }
-    if (paths.size() != 2)
-        return usage_error(name, "expected IMAGE and MESH.off, got " + std::to_string(paths.size()) +
-                                     " file argument(s)");
-    if (!(line_width > 0) || line_width > 1000) return usage_error(name, "--line-width must be in (0, 1000]");
-    const std::string& image_path = paths[0];
-    const std::string& mesh_path = paths[1];
-    if (prefix.empty()) prefix = strip_off(mesh_path);
+    return -1;
+}
 
+// Definition 1's least-squares colours of the mesh: on the gray image (the paper's nRMS) and,
+// for a colour image, on its RGB channels too. time_ms covers coverage and fits.
+struct EvalFit {
+    Coverage cov;
+    ColorFit fit, fit_rgb;
+    bool colour = false;
+    double time_ms = 0.0;
+};
+
+Status fit_mesh(const std::string& mesh_path, const PolygonMesh& mesh, const Image& photo,
+                const CoverageOptions& copt, EvalFit& e) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Status st = compute_coverage(mesh, photo.width, photo.height, copt, e.cov);
+    if (!st) return Status::error(st.code, mesh_path + ": " + st.message);
+    Image gray;
+    e.colour = photo.channels >= 3;
+    if (photo.channels != 1) {
+        st = to_gray(photo.view(), gray);
+        if (!st) return st;
+    }
+    st = fit_colors(e.cov, photo.channels == 1 ? photo.view() : gray.view(), FitOptions{}, e.fit);
+    if (!st) return st;
+    if (e.colour) {
+        st = fit_colors(e.cov, photo.view(), FitOptions{}, e.fit_rgb);
+        if (!st) return st;
+    }
+    e.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return Status::success();
+}
+
+// PREFIX.png (the mesh in its colours at out_w x out_h), PREFIX.svg and PREFIX-overlay.png: the
+// RGB colours for a colour image, else gray.
+Status write_renders(const EvalArgs& a, const PolygonMesh& mesh, const Image& photo, const EvalFit& e,
+                     std::int32_t out_w, std::int32_t out_h) {
+    const ColorFit& shown = e.colour ? e.fit_rgb : e.fit;
+    Image render;
+    Status st = render_mesh(mesh, photo.width, photo.height, shown.colors, shown.channels, out_w, out_h, {}, render);
+    if (!st) return st;
+    st = write_image(render.view(), a.prefix + ".png");
+    if (!st) return st;
+    std::string svg;
+    SvgOptions sopt;
+    sopt.stroke_width_px = a.stroke;
+    st = render_svg(mesh, photo.width, photo.height, shown.colors, shown.channels, sopt, svg);
+    if (!st) return st;
+    st = write_file(a.prefix + ".svg", svg);
+    if (!st) return st;
+    Image overlay;
+    OverlayOptions oopt;
+    oopt.line_width_px = a.line_width;
+    st = render_overlay(photo.view(), mesh, oopt, overlay);
+    if (!st) return st;
+    return write_image(overlay.view(), a.prefix + "-overlay.png");
+}
+
+// PREFIX-labels.png and PREFIX-labels.csv: the face covering most of each pixel.
+Status write_label_files(const Coverage& cov, std::int32_t width, std::int32_t height, const std::string& prefix) {
+    std::vector<std::uint32_t> lab;
+    Status st = compute_labels(cov, lab);
+    Image limg;
+    if (st) st = labels_to_image(lab, width, height, limg);
+    if (st) st = write_image(limg.view(), prefix + "-labels.png");
+    std::string csv;
+    if (st) st = labels_to_csv(lab, width, height, csv);
+    if (st) st = write_file(prefix + "-labels.csv", csv);
+    return st;
+}
+
+std::string eval_json(const EvalArgs& a, const PolygonMesh& mesh, const Image& photo, std::size_t reversed,
+                      const EvalFit& e, const SegmentationScores& scores, std::int32_t out_w, std::int32_t out_h) {
+    JsonWriter j;
+    j.begin_object();
+    j.key("image").value(a.paths[0]);
+    j.key("mesh").value(a.paths[1]);
+    j.key("width").value(photo.width);
+    j.key("height").value(photo.height);
+    j.key("vertices").value(static_cast<std::int64_t>(mesh.vertices.size()));
+    j.key("faces").value(static_cast<std::int64_t>(mesh.faces.size()));
+    j.key("faces_reversed").value(static_cast<std::int64_t>(reversed));
+    j.key("boundary_pixels").value(static_cast<std::int64_t>(e.cov.mixed_pixel_count()));
+    j.key("nrms").value(e.fit.nrms);
+    j.key("nrms_mean").value(e.fit.nrms_mean);
+    j.key("rms").value(e.fit.rms);
+    j.key("re").value(e.fit.re);
+    if (e.colour) {
+        j.key("nrms_rgb").value(e.fit_rgb.nrms);
+        j.key("nrms_rgb_mean").value(e.fit_rgb.nrms_mean);
+        j.key("re_rgb").value(e.fit_rgb.re);
+    }
+    j.key("cg_iterations").value(static_cast<std::int64_t>(std::max(e.fit.iterations, e.fit_rgb.iterations)));
+    j.key("converged").value(e.fit.converged && (!e.colour || e.fit_rgb.converged));
+    if (!a.gt_path.empty()) j.key("ground_truth").value(a.gt_path);
+    write_scores_json(scores, a.mopt, j);
+    j.key("time_ms").value(e.time_ms);
+    j.key("scale").value(a.scale);
+    j.key("render_width").value(out_w);
+    j.key("render_height").value(out_h);
+    j.end_object();
+    return j.str();
+}
+
+void print_summary(const EvalArgs& a, const PolygonMesh& mesh, const EvalFit& e, const SegmentationScores& scores,
+                   std::int32_t out_w, std::int32_t out_h) {
+    std::printf("faces %zu  nrms %.4f %%  nrms_mean %.4f %%", mesh.faces.size(), e.fit.nrms, e.fit.nrms_mean);
+    if (e.colour) std::printf("  nrms_rgb %.4f %%", e.fit_rgb.nrms);
+    std::printf("  time %.1f ms\n", e.time_ms);
+    print_scores(scores);
+    std::printf("wrote %s %s.png (%dx%d) %s.svg %s-overlay.png%s\n", a.json_path.c_str(), a.prefix.c_str(), out_w,
+                out_h, a.prefix.c_str(), a.prefix.c_str(), a.labels ? " and the label files" : "");
+}
+
+// `ccm eval IMAGE MESH.off`: load, fit the colours, score, render, then the JSON and summary.
+int eval_mesh(EvalArgs& a) {
+    const char* const name = "eval";
+    const std::string& image_path = a.paths[0];
+    const std::string& mesh_path = a.paths[1];
+    if (a.prefix.empty()) a.prefix = strip_off(mesh_path);
     Image photo;
     Status st = load_image(image_path, photo);
     if (!st) return fail(name, st);
     std::int32_t out_w = 0, out_h = 0;
-    st = scaled_size(photo.width, photo.height, scale, Limits{}, out_w, out_h);
+    st = scaled_size(photo.width, photo.height, a.scale, Limits{}, out_w, out_h);
     if (st.code == StatusCode::invalid_argument) return usage_error(name, st.message);
     if (!st) return fail(name, st);
     PolygonMesh mesh;
@@ -241,107 +362,44 @@ int cmd_eval(int argc, char** argv) {
     if (reversed > 0)
         std::fprintf(stderr, "ccm eval: %s: reversed %zu of %zu faces to positive orientation\n",
                      mesh_path.c_str(), reversed, mesh.faces.size());
-
-    const auto t0 = std::chrono::steady_clock::now();
-    Coverage cov;
-    st = compute_coverage(mesh, photo.width, photo.height, copt, cov);
-    if (!st) return fail(name, Status::error(st.code, mesh_path + ": " + st.message));
-    Image gray;
-    const bool colour = photo.channels >= 3;
-    if (photo.channels != 1) {
-        st = to_gray(photo.view(), gray);
-        if (!st) return fail(name, st);
-    }
-    ColorFit fit, fit_rgb;
-    st = fit_colors(cov, photo.channels == 1 ? photo.view() : gray.view(), FitOptions{}, fit);
+    EvalFit e;
+    st = fit_mesh(mesh_path, mesh, photo, a.copt, e);
     if (!st) return fail(name, st);
-    if (colour) {
-        st = fit_colors(cov, photo.view(), FitOptions{}, fit_rgb);
-        if (!st) return fail(name, st);
-    }
-    const double time_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     LabelImage gt_storage;
     const LabelImage* gt = nullptr;
-    st = load_ground_truth(gt_path, gt_storage, gt);
+    st = load_ground_truth(a.gt_path, gt_storage, gt);
     if (!st) return fail(name, st);
     SegmentationScores scores;
-    st = score_mesh(mesh, cov, photo.view(), gt, mopt, scores);
+    st = score_mesh(mesh, e.cov, photo.view(), gt, a.mopt, scores);
     if (!st) return fail(name, Status::error(st.code, mesh_path + ": " + st.message));
-
-    // Renders: the RGB colours for a colour image, else gray.
-    const ColorFit& shown = colour ? fit_rgb : fit;
-    Image render;
-    st = render_mesh(mesh, photo.width, photo.height, shown.colors, shown.channels, out_w, out_h, {}, render);
+    st = write_renders(a, mesh, photo, e, out_w, out_h);
+    if (st && a.labels) st = write_label_files(e.cov, photo.width, photo.height, a.prefix);
     if (!st) return fail(name, st);
-    st = write_image(render.view(), prefix + ".png");
+    if (a.json_path.empty()) a.json_path = a.prefix + ".json";
+    st = write_output(a.json_path, eval_json(a, mesh, photo, reversed, e, scores, out_w, out_h));
     if (!st) return fail(name, st);
-    std::string svg;
-    SvgOptions sopt;
-    sopt.stroke_width_px = stroke;
-    st = render_svg(mesh, photo.width, photo.height, shown.colors, shown.channels, sopt, svg);
-    if (!st) return fail(name, st);
-    st = write_file(prefix + ".svg", svg);
-    if (!st) return fail(name, st);
-    Image overlay;
-    OverlayOptions oopt;
-    oopt.line_width_px = line_width;
-    st = render_overlay(photo.view(), mesh, oopt, overlay);
-    if (!st) return fail(name, st);
-    st = write_image(overlay.view(), prefix + "-overlay.png");
-    if (!st) return fail(name, st);
-    if (labels) {
-        std::vector<std::uint32_t> lab;
-        st = compute_labels(cov, lab);
-        Image limg;
-        if (st) st = labels_to_image(lab, photo.width, photo.height, limg);
-        if (st) st = write_image(limg.view(), prefix + "-labels.png");
-        std::string csv;
-        if (st) st = labels_to_csv(lab, photo.width, photo.height, csv);
-        if (st) st = write_file(prefix + "-labels.csv", csv);
-        if (!st) return fail(name, st);
-    }
-
-    JsonWriter j;
-    j.begin_object();
-    j.key("image").value(image_path);
-    j.key("mesh").value(mesh_path);
-    j.key("width").value(photo.width);
-    j.key("height").value(photo.height);
-    j.key("vertices").value(static_cast<std::int64_t>(mesh.vertices.size()));
-    j.key("faces").value(static_cast<std::int64_t>(mesh.faces.size()));
-    j.key("faces_reversed").value(static_cast<std::int64_t>(reversed));
-    j.key("boundary_pixels").value(static_cast<std::int64_t>(cov.mixed_pixel_count()));
-    j.key("nrms").value(fit.nrms);
-    j.key("nrms_mean").value(fit.nrms_mean);
-    j.key("rms").value(fit.rms);
-    j.key("re").value(fit.re);
-    if (colour) {
-        j.key("nrms_rgb").value(fit_rgb.nrms);
-        j.key("nrms_rgb_mean").value(fit_rgb.nrms_mean);
-        j.key("re_rgb").value(fit_rgb.re);
-    }
-    j.key("cg_iterations").value(static_cast<std::int64_t>(std::max(fit.iterations, fit_rgb.iterations)));
-    j.key("converged").value(fit.converged && (!colour || fit_rgb.converged));
-    if (!gt_path.empty()) j.key("ground_truth").value(gt_path);
-    write_scores_json(scores, mopt, j);
-    j.key("time_ms").value(time_ms);
-    j.key("scale").value(scale);
-    j.key("render_width").value(out_w);
-    j.key("render_height").value(out_h);
-    j.end_object();
-    if (json_path.empty()) json_path = prefix + ".json";
-    st = write_output(json_path, j.str());
-    if (!st) return fail(name, st);
-
-    if (json_path == "-") return kExitOk;  // standard output holds the JSON alone
-    std::printf("faces %zu  nrms %.4f %%  nrms_mean %.4f %%", mesh.faces.size(), fit.nrms, fit.nrms_mean);
-    if (colour) std::printf("  nrms_rgb %.4f %%", fit_rgb.nrms);
-    std::printf("  time %.1f ms\n", time_ms);
-    print_scores(scores);
-    std::printf("wrote %s %s.png (%dx%d) %s.svg %s-overlay.png%s\n", json_path.c_str(), prefix.c_str(), out_w,
-                out_h, prefix.c_str(), prefix.c_str(), labels ? " and the label files" : "");
+    if (a.json_path == "-") return kExitOk;  // standard output holds the JSON alone
+    print_summary(a, mesh, e, scores, out_w, out_h);
     return kExitOk;
+}
+
+}  // namespace
+
+int cmd_eval(int argc, char** argv) {
+    const char* const name = "eval";
+    EvalArgs a;
+    if (const int rc = parse_eval_args(argc, argv, a); rc != -1) return rc;
+    if (!a.labels_path.empty()) {
+        if (a.paths.size() != 1)
+            return usage_error(name, "with --labels FILE give only IMAGE, got " + std::to_string(a.paths.size()) +
+                                         " file argument(s)");
+        return eval_label_image(a.paths[0], a.labels_path, a.gt_path, a.json_path.empty() ? "-" : a.json_path, a.mopt);
+    }
+    if (a.paths.size() != 2)
+        return usage_error(name, "expected IMAGE and MESH.off, got " + std::to_string(a.paths.size()) +
+                                     " file argument(s)");
+    if (!(a.line_width > 0) || a.line_width > 1000) return usage_error(name, "--line-width must be in (0, 1000]");
+    return eval_mesh(a);
 }
 
 }  // namespace ccm::cli
