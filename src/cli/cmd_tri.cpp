@@ -279,11 +279,52 @@ void carry_previous_attributes(const PreviousMesh& prev, const TriMesh& mesh, Tr
     carry.triangle_attribute_count = na + regional;
 }
 
-}  // namespace
+// One word of switches ("-pq30a5") into `sw`: -1 when it parses, else the exit code.
+int parse_switch_word(const char* arg, Switches& sw) {
+    for (std::size_t k = 1; arg[k];) {
+        const char c = arg[k++];
+        bool present = false;
+        double value = 0;
+        switch (c) {
+            case 'p': sw.poly = true; break;
+            case 'c': sw.hull = true; break;
+            case 'z': sw.zero = true; break;
+            case 'e': sw.edges = true; break;
+            case 'n': sw.neigh = true; break;
+            case 'Q': sw.quiet = true; break;
+            case 'V': sw.verbose = true; break;
+            case 'q':
+                sw.quality = true;
+                if (!glued_number(arg, k, value, present)) return usage_error(kName, std::string("bad number after -q in '") + arg + "'");
+                if (present) sw.angle_deg = value;
+                if (!(sw.angle_deg >= 0 && sw.angle_deg <= 60)) return usage_error(kName, "the -q angle must be in [0, 60] degrees");
+                break;
+            case 'a':
+                if (!glued_number(arg, k, value, present) || (present && !(value > 0)))
+                    return usage_error(kName, std::string("-a needs a positive area glued to it (e.g. -a5), or none, in '") + arg + "'");
+                if (present) {
+                    sw.area = true;
+                    sw.max_area = value;
+                } else {
+                    sw.regional_areas = true;
+                }
+                break;
+            case 'A': sw.regional_attributes = true; break;
+            case 'S':
+                if (!glued_number(arg, k, value, present) || !present || !(value >= 1) || value > 1e12 || value != std::floor(value))
+                    return usage_error(kName, std::string("-S needs a positive whole number of Steiner points glued to it, in '") + arg + "'");
+                sw.max_steiner = static_cast<std::size_t>(value);
+                break;
+            case 'r': sw.previous = true; break;
+            default:
+                return usage_error(kName, std::string("unknown switch '") + c + "' in '" + arg + "' (supported: p r q a A c z e n S Q V)");
+        }
+    }
+    return -1;
+}
 
-int cmd_tri(int argc, char** argv) {
-    Switches sw;
-    std::string input;
+// The command line into `sw` and `input`: -1 when it parses, else the exit code (help included).
+int parse_tri_args(int argc, char** argv, Switches& sw, std::string& input) {
     for (int i = 1; i < argc; ++i) {
         const char* arg = argv[i];
         if (is_help(arg)) return print_help(kHelpTri);
@@ -292,52 +333,17 @@ int cmd_tri(int argc, char** argv) {
             input = arg;
             continue;
         }
-        for (std::size_t k = 1; arg[k];) {
-            const char c = arg[k++];
-            bool present = false;
-            double value = 0;
-            switch (c) {
-                case 'p': sw.poly = true; break;
-                case 'c': sw.hull = true; break;
-                case 'z': sw.zero = true; break;
-                case 'e': sw.edges = true; break;
-                case 'n': sw.neigh = true; break;
-                case 'Q': sw.quiet = true; break;
-                case 'V': sw.verbose = true; break;
-                case 'q':
-                    sw.quality = true;
-                    if (!glued_number(arg, k, value, present)) return usage_error(kName, std::string("bad number after -q in '") + arg + "'");
-                    if (present) sw.angle_deg = value;
-                    if (!(sw.angle_deg >= 0 && sw.angle_deg <= 60)) return usage_error(kName, "the -q angle must be in [0, 60] degrees");
-                    break;
-                case 'a':
-                    if (!glued_number(arg, k, value, present) || (present && !(value > 0)))
-                        return usage_error(kName, std::string("-a needs a positive area glued to it (e.g. -a5), or none, in '") + arg + "'");
-                    if (present) {
-                        sw.area = true;
-                        sw.max_area = value;
-                    } else {
-                        sw.regional_areas = true;
-                    }
-                    break;
-                case 'A': sw.regional_attributes = true; break;
-                case 'S':
-                    if (!glued_number(arg, k, value, present) || !present || !(value >= 1) || value > 1e12 || value != std::floor(value))
-                        return usage_error(kName, std::string("-S needs a positive whole number of Steiner points glued to it, in '") + arg + "'");
-                    sw.max_steiner = static_cast<std::size_t>(value);
-                    break;
-                case 'r': sw.previous = true; break;
-                default:
-                    return usage_error(kName, std::string("unknown switch '") + c + "' in '" + arg + "' (supported: p r q a A c z e n S Q V)");
-            }
-        }
+        if (const int rc = parse_switch_word(arg, sw); rc != -1) return rc;
     }
     if (input.empty()) return usage_error(kName, "no input file");
+    return -1;
+}
 
-    // Resolve the file name the way Triangle does: the extension may be left out.
-    std::string path = input;
-    TriangleInput in;
-    PreviousMesh prev;
+// Resolves the file name the way Triangle does (the extension may be left out) into `path`
+// and reads the input (with -r the previous mesh): -1 when it reads, else the exit code.
+int read_tri_input(const std::string& input, const Switches& sw, std::string& path, TriangleInput& in,
+                   PreviousMesh& prev) {
+    path = input;
     Status st;
     if (sw.previous) {
         for (const char* ext : {".node", ".ele", ".poly", ".area"})
@@ -353,13 +359,27 @@ int cmd_tri(int argc, char** argv) {
         st = read_input(path, sw, in);
     }
     if (!st) return fail(kName, st);
-    if (!sw.quiet) std::printf("Opening %s.\n", path.c_str());
+    return -1;
+}
 
-    if (sw.regional_areas && !sw.poly && !sw.previous) sw.regional_areas = false;  // no .poly, no regional constraints
+// What the triangulation and refinement produced.
+struct TriResult {
+    TriMesh mesh, initial;  ///< initial: before refinement (the attributes' interpolant)
+    TriangulateReport tr;
+    RefineReport rr;
+    double tri_ms = 0, refine_ms = 0;
+};
+
+// The starting graph (for -r the previous mesh's), the varying area bound, the triangulation
+// and its refinement: -1 when there is a mesh to write (maybe empty, maybe short of the
+// Steiner budget, both with a warning), else the exit code.
+int triangulate_input(const std::string& path, const Switches& sw, const TriangleInput& in, const PreviousMesh& prev,
+                      TriResult& r) {
     TriangulateOptions topt;
     topt.domain = (sw.poly && !sw.hull) || sw.previous ? TriangulateDomain::enclosed_by_segments : TriangulateDomain::convex_hull;
     Pslg start = in.pslg;
     AreaBoundFactory make_bound;
+    Status st;
     if (sw.previous) {
         st = previous_start(in, prev, topt, start);
         if (!st) return fail(kName, Status::error(st.code, path + ": " + st.message));
@@ -368,33 +388,26 @@ int cmd_tri(int argc, char** argv) {
     } else if (sw.regional_areas) {
         make_bound = [&in](const TriMesh& cdt) { return regional_area_bound(cdt, in.regions); };
     }
-    TriMesh mesh, initial;
-    TriangulateReport tr;
-    RefineReport rr;
-    double tri_ms = 0, refine_ms = 0;
-    st = build_mesh(start, topt, sw, make_bound, in.attribute_count > 0, initial, mesh, tr, rr, tri_ms, refine_ms);
-    const bool refining = sw.quality || sw.area || sw.regional_areas;
+    st = build_mesh(start, topt, sw, make_bound, in.attribute_count > 0, r.initial, r.mesh, r.tr, r.rr, r.tri_ms,
+                    r.refine_ms);
     const bool empty = !st && st.code == StatusCode::invalid_argument &&
                        st.message.find("remove every triangle") != std::string::npos;
     if (empty) {
         // Triangle writes empty files and succeeds; a script that swaps it for ccm tri needs the
         // same files and exit code, so this is a warning, not an error.
         if (!sw.quiet) std::fprintf(stderr, "ccm tri: warning: %s: %s; writing empty files\n", path.c_str(), st.message.c_str());
-        mesh = TriMesh{};
-        tr.vertex_map.assign(in.pslg.vertices.size(), kNoIndex);
+        r.mesh = TriMesh{};
+        r.tr.vertex_map.assign(in.pslg.vertices.size(), kNoIndex);
     } else if (!st && st.code != StatusCode::budget_exhausted) {
         return fail(kName, Status::error(st.code, path + ": " + st.message));
     } else if (!st) {
         std::fprintf(stderr, "ccm tri: warning: %s\n", st.message.c_str());
     }
-    TriangleCarry carry;
-    carry_over(initial, mesh, in, tr.vertex_map, sw.regional_attributes && sw.poly, carry);
-    if (sw.previous) carry_previous_attributes(prev, mesh, carry);
+    return -1;
+}
 
-    const int first = in.numbered ? in.first_number : (sw.zero ? 0 : 1);
-    TriangleOutput out;
-    format_outputs(mesh, in, carry, first, sw.edges, sw.neigh, sw.poly, out);
-    const std::string base = output_base(path);
+// BASE.node and BASE.ele, and BASE.poly, .edge, .neigh when asked.
+Status write_tri_files(const std::string& base, const Switches& sw, const TriangleOutput& out) {
     struct File {
         std::string name;
         const std::string* text;
@@ -409,24 +422,54 @@ int cmd_tri(int argc, char** argv) {
         // replacing a file, which ext4 (auto_da_alloc) answers by flushing the new data at once
         // — milliseconds a file, most of a small run's time. The file is never seen half written.
         std::remove(f.name.c_str());
-        st = write_file(f.name, *f.text);
-        if (!st) return fail(kName, st);
+        if (const Status st = write_file(f.name, *f.text); !st) return st;
     }
-    if (!sw.quiet) {
-        std::size_t edges = 0, boundary = 0, segments = 0;
-        for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t s = mesh.neighbours[t][k];
-                if (s != kNoIndex && s < t) continue;
-                ++edges;
-                if (s == kNoIndex) ++boundary;
-                if (mesh.constrained[t][k]) ++segments;
-            }
-        std::printf("\nOutput vertices: %zu\nOutput triangles: %zu\nOutput edges: %zu\nOutput boundary edges: %zu\n",
-                    mesh.vertices.size(), mesh.triangles.size(), edges, boundary);
-        if (sw.poly) std::printf("Output segments: %zu\n", segments);
-        if (sw.verbose) print_statistics(mesh, tr, rr, refining, tri_ms, refine_ms);
-    }
+    return Status::success();
+}
+
+// Triangle's closing counts (and with -V the statistics).
+void print_output_counts(const Switches& sw, const TriResult& r) {
+    const TriMesh& mesh = r.mesh;
+    std::size_t edges = 0, boundary = 0, segments = 0;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t s = mesh.neighbours[t][k];
+            if (s != kNoIndex && s < t) continue;
+            ++edges;
+            if (s == kNoIndex) ++boundary;
+            if (mesh.constrained[t][k]) ++segments;
+        }
+    std::printf("\nOutput vertices: %zu\nOutput triangles: %zu\nOutput edges: %zu\nOutput boundary edges: %zu\n",
+                mesh.vertices.size(), mesh.triangles.size(), edges, boundary);
+    if (sw.poly) std::printf("Output segments: %zu\n", segments);
+    const bool refining = sw.quality || sw.area || sw.regional_areas;
+    if (sw.verbose) print_statistics(mesh, r.tr, r.rr, refining, r.tri_ms, r.refine_ms);
+}
+
+}  // namespace
+
+int cmd_tri(int argc, char** argv) {
+    Switches sw;
+    std::string input;
+    if (const int rc = parse_tri_args(argc, argv, sw, input); rc != -1) return rc;
+    std::string path;
+    TriangleInput in;
+    PreviousMesh prev;
+    if (const int rc = read_tri_input(input, sw, path, in, prev); rc != -1) return rc;
+    if (!sw.quiet) std::printf("Opening %s.\n", path.c_str());
+
+    if (sw.regional_areas && !sw.poly && !sw.previous) sw.regional_areas = false;  // no .poly, no regional constraints
+    TriResult r;
+    if (const int rc = triangulate_input(path, sw, in, prev, r); rc != -1) return rc;
+    TriangleCarry carry;
+    carry_over(r.initial, r.mesh, in, r.tr.vertex_map, sw.regional_attributes && sw.poly, carry);
+    if (sw.previous) carry_previous_attributes(prev, r.mesh, carry);
+
+    const int first = in.numbered ? in.first_number : (sw.zero ? 0 : 1);
+    TriangleOutput out;
+    format_outputs(r.mesh, in, carry, first, sw.edges, sw.neigh, sw.poly, out);
+    if (const Status st = write_tri_files(output_base(path), sw, out); !st) return fail(kName, st);
+    if (!sw.quiet) print_output_counts(sw, r);
     return kExitOk;
 }
 
