@@ -608,141 +608,180 @@ bool parse_shard(const std::string& text, std::int64_t& k, std::int64_t& m) {
            k >= 1 && k <= m;
 }
 
+// The options of `ccm run`, one table per kind of value: flags, numbers in a range (real or
+// integer), and words or file names. Each entry names the option and stores its value.
+struct RunFlag {
+    const char* name;
+    void (*set)(RunConfig&);
+};
+const RunFlag kRunFlags[] = {
+    {"--no-perturb", [](RunConfig& c) { c.pipeline.merge.perturb = false; }},
+    {"--no-images", [](RunConfig& c) { c.images = false; }},
+    {"--no-validate", [](RunConfig& c) { c.pipeline.validate = false; }},
+    {"--validate", [](RunConfig& c) { c.pipeline.validate = true; }},
+    {"-Q", [](RunConfig& c) { c.quiet = true; }},
+    {"-V", [](RunConfig& c) { c.verbose = true; }},
+};
+
+struct RunRealOption {
+    const char* name;
+    double lo, hi;
+    void (*set)(RunConfig&, double);
+};
+const RunRealOption kRunRealOptions[] = {
+    {"--scale", kMinRenderScale, kMaxRenderScale, [](RunConfig& c, double d) { c.scale = d; }},
+    {"--min-distance", 1e-3, 1e3,
+     [](RunConfig& c, double d) { c.pipeline.pslg.min_distance_px = c.pipeline.merge.perturb_distance_px = d; }},
+    {"--min-angle", 0.0, 45.0, [](RunConfig& c, double d) { c.pipeline.min_angle_deg = d; }},
+    {"--graph-angle", 1.0, 90.0, [](RunConfig& c, double d) { c.pipeline.pslg.min_graph_angle_deg = d; }},
+    {"--cut-fraction", 0.01, 0.99, [](RunConfig& c, double d) { c.pipeline.pslg.cut_fraction = d; }},
+    {"--min-contrast", 0.0, 255.0, [](RunConfig& c, double d) { c.pipeline.error.min_contrast = d; }},
+    {"--max-merge-cost", 0.0, 100.0, [](RunConfig& c, double d) { c.pipeline.error.max_merge_cost = d; }},
+    {"--triangles-per-face", 0.0, 1000.0, [](RunConfig& c, double d) { c.pipeline.error.triangles_per_face = d; }},
+    {"--spacing", 0.5, 1e6, [](RunConfig& c, double d) { c.pipeline.voronoi.spacing_px = d; }},
+    {"--lsd-scale", 1e-3, 16.0, [](RunConfig& c, double d) { c.pipeline.lsd.scale = d; }},
+    {"--lsd-sigma", 1e-3, 100.0, [](RunConfig& c, double d) { c.pipeline.lsd.sigma_scale = d; }},
+    {"--lsd-quant", 0.0, 1e3, [](RunConfig& c, double d) { c.pipeline.lsd.quant = d; }},
+    {"--lsd-angle", 1e-3, 179.999, [](RunConfig& c, double d) { c.pipeline.lsd.angle_tolerance_deg = d; }},
+    {"--lsd-log-eps", -1e3, 1e3, [](RunConfig& c, double d) { c.pipeline.lsd.log_eps = d; }},
+    {"--lsd-density", 0.0, 1.0, [](RunConfig& c, double d) { c.pipeline.lsd.density_threshold = d; }},
+};
+
+struct RunIntegerOption {
+    const char* name;
+    std::int64_t lo, hi;
+    void (*set)(RunConfig&, std::int64_t);
+};
+const RunIntegerOption kRunIntegerOptions[] = {
+    {"--max-steiner", 0, std::int64_t{1} << 40,
+     [](RunConfig& c, std::int64_t n) { c.pipeline.refine.max_steiner_points = static_cast<std::size_t>(n); }},
+    {"--lsd-bins", 1, std::int64_t{1} << 30, [](RunConfig& c, std::int64_t n) { c.pipeline.lsd.n_bins = static_cast<int>(n); }},
+    {"--threads", 1, 256, [](RunConfig& c, std::int64_t n) { c.pipeline.threads = static_cast<int>(n); }},
+    {"--jobs", 1, 4096, [](RunConfig& c, std::int64_t n) { c.jobs = static_cast<int>(n); }},
+    {"-j", 1, 4096, [](RunConfig& c, std::int64_t n) { c.jobs = static_cast<int>(n); }},
+    {"--png-level", 1, 9, [](RunConfig& c, std::int64_t n) { c.png_level = static_cast<int>(n); }},
+};
+
+// --faces N or N1,N2,...: one count is the merge's target, several are a curve.
+int set_face_counts(RunConfig& c, const char* v) {
+    PipelineOptions& p = c.pipeline;
+    if (!parse_face_counts(v, p.face_counts))
+        return usage_error(kName, std::string("--faces needs N or N1,N2,... (integers >= 0), not '") + v + "'");
+    p.merge.target_faces = p.face_counts.size() == 1 ? p.face_counts[0] : 0;
+    if (p.face_counts.size() == 1) p.face_counts.clear();
+    return -1;
+}
+
+int set_objective(RunConfig& c, const char* v) {
+    const std::string o = v;
+    if (o == "faithful") c.pipeline.objective = MergeObjective::faithful;
+    else if (o == "error") c.pipeline.objective = MergeObjective::error;
+    else if (o == "both") c.both_objectives = true, c.pipeline.objective = MergeObjective::error;
+    else return usage_error(kName, "--objective needs faithful, error or both, not '" + o + "'");
+    return -1;
+}
+
+int set_color_edges(RunConfig& c, const char* v) {
+    const std::string e = v;
+    if (e == "on") c.pipeline.color_edges = ColorEdges::on;
+    else if (e == "off") c.pipeline.color_edges = ColorEdges::off;
+    else if (e == "auto") c.pipeline.color_edges = ColorEdges::automatic;
+    else return usage_error(kName, "--color-edges needs on, off or auto, not '" + e + "'");
+    return -1;
+}
+
+int set_method(RunConfig& c, const char* v) {
+    if (std::strcmp(v, "ccm") == 0) c.pipeline.method = Method::ccm;
+    else if (std::strcmp(v, "voronoi") == 0) c.pipeline.method = Method::voronoi;
+    else return usage_error(kName, std::string("--method is ccm or voronoi, not '") + v + "'");
+    return -1;
+}
+
+int set_shard(RunConfig& c, const char* v) {
+    if (!parse_shard(v, c.shard_k, c.shard_m)) return usage_error(kName, "--shard needs K/M with 1 <= K <= M, e.g. 2/8");
+    return -1;
+}
+
+int set_path(std::string& path, const char* v) {
+    path = v;
+    return -1;
+}
+
+// An option with a word or a file name; `missing` is the message when the value is missing,
+// `set` returns -1 or the exit code of a bad value.
+struct RunTextOption {
+    const char* name;
+    const char* missing;
+    int (*set)(RunConfig&, const char*);
+};
+const RunTextOption kRunTextOptions[] = {
+    {"--faces", "--faces needs a value", set_face_counts},
+    {"--objective", "--objective needs faithful or error", set_objective},
+    {"--color-edges", "--color-edges needs on, off or auto", set_color_edges},
+    {"--method", "--method needs a value", set_method},
+    {"--shard", "--shard needs K/M with 1 <= K <= M, e.g. 2/8", set_shard},
+    {"--csv", "--csv needs a file name", [](RunConfig& c, const char* v) { return set_path(c.csv_path, v); }},
+    {"--gt", "--gt needs a file name", [](RunConfig& c, const char* v) { return set_path(c.gt_path, v); }},
+    {"--html", "--html needs a file name", [](RunConfig& c, const char* v) { return set_path(c.html_path, v); }},
+    {"--peers", "--peers needs a file name", [](RunConfig& c, const char* v) { return set_path(c.peers_path, v); }},
+};
+
+// The entry of `table` named `a`, or null.
+template <typename Option, std::size_t N>
+const Option* find_run_option(const Option (&table)[N], const std::string& a) {
+    for (const Option& o : table)
+        if (a == o.name) return &o;
+    return nullptr;
+}
+
+// The value after option argv[i] (advancing i), or null at the end of the command line.
+const char* next_value(int argc, char** argv, int& i) { return i + 1 < argc ? argv[++i] : nullptr; }
+
+int parse_real_option(const RunRealOption& o, int argc, char** argv, int& i, RunConfig& cfg) {
+    const std::string a = o.name;
+    const char* v = next_value(argc, argv, i);
+    double d = 0.0;
+    if (v == nullptr) return usage_error(kName, "option " + a + " needs a value");
+    if (!parse_double(v, d) || !(d >= o.lo && d <= o.hi))
+        return usage_error(kName, "option " + a + " needs a number in [" + format_double(o.lo) + ", " +
+                                      format_double(o.hi) + "], not '" + v + "'");
+    o.set(cfg, d);
+    return -1;
+}
+
+int parse_integer_option(const RunIntegerOption& o, int argc, char** argv, int& i, RunConfig& cfg) {
+    const std::string a = o.name;
+    const char* v = next_value(argc, argv, i);
+    std::int64_t n = 0;
+    if (v == nullptr) return usage_error(kName, "option " + a + " needs a value");
+    if (!parse_int(v, n) || n < o.lo || n > o.hi)
+        return usage_error(kName, "option " + a + " needs an integer in [" + std::to_string(o.lo) + ", " +
+                                      std::to_string(o.hi) + "], not '" + v + "'");
+    o.set(cfg, n);
+    return -1;
+}
+
 // The command line into `cfg`, `input` and `out` (have_out when -o was given); -1 when it
 // parses, else the exit code.
 int parse_run_args(int argc, char** argv, RunConfig& cfg, std::string& input, std::string& out, bool& have_out) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (is_help(argv[i])) return print_help(kHelpRun);
-        const auto value = [&](const char*& v) {
-            if (i + 1 >= argc) return false;
-            v = argv[++i];
-            return true;
-        };
-        const char* v = nullptr;
-        double d = 0.0;
-        std::int64_t n = 0;
-        const auto need_double = [&](double& dst, double lo, double hi) -> int {
-            if (!value(v)) return usage_error(kName, "option " + a + " needs a value");
-            if (!parse_double(v, d) || !(d >= lo && d <= hi))
-                return usage_error(kName, "option " + a + " needs a number in [" + format_double(lo) +
-                                              ", " + format_double(hi) + "], not '" + v + "'");
-            dst = d;
-            return -1;
-        };
-        const auto need_int = [&](std::int64_t& dst, std::int64_t lo, std::int64_t hi) -> int {
-            if (!value(v)) return usage_error(kName, "option " + a + " needs a value");
-            if (!parse_int(v, n) || n < lo || n > hi)
-                return usage_error(kName, "option " + a + " needs an integer in [" + std::to_string(lo) +
-                                              ", " + std::to_string(hi) + "], not '" + v + "'");
-            dst = n;
-            return -1;
-        };
         int rc = -1;
-        std::int64_t iv = 0;
-        PipelineOptions& p = cfg.pipeline;
+        if (is_help(argv[i])) return print_help(kHelpRun);
         if (a == "-o") {
-            if (!value(v)) return usage_error(kName, "-o needs a value");
+            const char* v = next_value(argc, argv, i);
+            if (v == nullptr) return usage_error(kName, "-o needs a value");
             out = v;
             have_out = true;
-        } else if (a == "--scale") {
-            rc = need_double(cfg.scale, kMinRenderScale, kMaxRenderScale);
-        } else if (a == "--min-distance") {
-            rc = need_double(p.pslg.min_distance_px, 1e-3, 1e3);
-            p.merge.perturb_distance_px = p.pslg.min_distance_px;
-        } else if (a == "--min-angle") {
-            rc = need_double(p.min_angle_deg, 0.0, 45.0);
-        } else if (a == "--graph-angle") {
-            rc = need_double(p.pslg.min_graph_angle_deg, 1.0, 90.0);
-        } else if (a == "--cut-fraction") {
-            rc = need_double(p.pslg.cut_fraction, 0.01, 0.99);
-        } else if (a == "--faces") {
-            if (!value(v)) return usage_error(kName, "--faces needs a value");
-            if (!parse_face_counts(v, p.face_counts))
-                return usage_error(kName, std::string("--faces needs N or N1,N2,... (integers >= 0), not '") + v + "'");
-            p.merge.target_faces = p.face_counts.size() == 1 ? p.face_counts[0] : 0;
-            if (p.face_counts.size() == 1) p.face_counts.clear();
-        } else if (a == "--objective") {
-            if (!value(v)) return usage_error(kName, "--objective needs faithful or error");
-            const std::string o = v;
-            if (o == "faithful") p.objective = MergeObjective::faithful;
-            else if (o == "error") p.objective = MergeObjective::error;
-            else if (o == "both") cfg.both_objectives = true, p.objective = MergeObjective::error;
-            else return usage_error(kName, "--objective needs faithful, error or both, not '" + o + "'");
-        } else if (a == "--color-edges") {
-            if (!value(v)) return usage_error(kName, "--color-edges needs on, off or auto");
-            const std::string e = v;
-            if (e == "on") p.color_edges = ColorEdges::on;
-            else if (e == "off") p.color_edges = ColorEdges::off;
-            else if (e == "auto") p.color_edges = ColorEdges::automatic;
-            else return usage_error(kName, "--color-edges needs on, off or auto, not '" + e + "'");
-        } else if (a == "--min-contrast") {
-            rc = need_double(p.error.min_contrast, 0.0, 255.0);
-        } else if (a == "--max-merge-cost") {
-            rc = need_double(p.error.max_merge_cost, 0.0, 100.0);
-        } else if (a == "--triangles-per-face") {
-            rc = need_double(p.error.triangles_per_face, 0.0, 1000.0);
-        } else if (a == "--method") {
-            if (!value(v)) return usage_error(kName, "--method needs a value");
-            if (std::strcmp(v, "ccm") == 0) p.method = Method::ccm;
-            else if (std::strcmp(v, "voronoi") == 0) p.method = Method::voronoi;
-            else return usage_error(kName, std::string("--method is ccm or voronoi, not '") + v + "'");
-        } else if (a == "--spacing") {
-            rc = need_double(p.voronoi.spacing_px, 0.5, 1e6);
-        } else if (a == "--max-steiner") {
-            rc = need_int(iv, 0, std::int64_t{1} << 40);
-            p.refine.max_steiner_points = static_cast<std::size_t>(iv);
-        } else if (a == "--no-perturb") {
-            p.merge.perturb = false;
-        } else if (a == "--lsd-scale") {
-            rc = need_double(p.lsd.scale, 1e-3, 16.0);
-        } else if (a == "--lsd-sigma") {
-            rc = need_double(p.lsd.sigma_scale, 1e-3, 100.0);
-        } else if (a == "--lsd-quant") {
-            rc = need_double(p.lsd.quant, 0.0, 1e3);
-        } else if (a == "--lsd-angle") {
-            rc = need_double(p.lsd.angle_tolerance_deg, 1e-3, 179.999);
-        } else if (a == "--lsd-log-eps") {
-            rc = need_double(p.lsd.log_eps, -1e3, 1e3);
-        } else if (a == "--lsd-density") {
-            rc = need_double(p.lsd.density_threshold, 0.0, 1.0);
-        } else if (a == "--lsd-bins") {
-            rc = need_int(iv, 1, std::int64_t{1} << 30);
-            p.lsd.n_bins = static_cast<int>(iv);
-        } else if (a == "--threads") {
-            rc = need_int(iv, 1, 256);
-            p.threads = static_cast<int>(iv);
-        } else if (a == "--jobs" || a == "-j") {
-            rc = need_int(iv, 1, 4096);
-            cfg.jobs = static_cast<int>(iv);
-        } else if (a == "--shard") {
-            if (!value(v) || !parse_shard(v, cfg.shard_k, cfg.shard_m))
-                return usage_error(kName, "--shard needs K/M with 1 <= K <= M, e.g. 2/8");
-        } else if (a == "--png-level") {
-            rc = need_int(iv, 1, 9);
-            cfg.png_level = static_cast<int>(iv);
-        } else if (a == "--no-images") {
-            cfg.images = false;
-        } else if (a == "--no-validate") {
-            p.validate = false;
-        } else if (a == "--validate") {
-            p.validate = true;
-        } else if (a == "--csv") {
-            if (!value(v)) return usage_error(kName, "--csv needs a file name");
-            cfg.csv_path = v;
-        } else if (a == "--gt") {
-            if (!value(v)) return usage_error(kName, "--gt needs a file name");
-            cfg.gt_path = v;
-        } else if (a == "--html") {
-            if (!value(v)) return usage_error(kName, "--html needs a file name");
-            cfg.html_path = v;
-        } else if (a == "--peers") {
-            if (!value(v)) return usage_error(kName, "--peers needs a file name");
-            cfg.peers_path = v;
-        } else if (a == "-Q") {
-            cfg.quiet = true;
-        } else if (a == "-V") {
-            cfg.verbose = true;
+        } else if (const RunFlag* f = find_run_option(kRunFlags, a)) {
+            f->set(cfg);
+        } else if (const RunRealOption* r = find_run_option(kRunRealOptions, a)) {
+            rc = parse_real_option(*r, argc, argv, i, cfg);
+        } else if (const RunIntegerOption* n = find_run_option(kRunIntegerOptions, a)) {
+            rc = parse_integer_option(*n, argc, argv, i, cfg);
+        } else if (const RunTextOption* t = find_run_option(kRunTextOptions, a)) {
+            const char* v = next_value(argc, argv, i);
+            rc = v == nullptr ? usage_error(kName, t->missing) : t->set(cfg, v);
         } else if (a.size() > 1 && a[0] == '-') {
             return usage_error(kName, "unknown option '" + a + "'");
         } else if (input.empty()) {
