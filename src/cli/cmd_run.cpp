@@ -168,6 +168,96 @@ std::string stem_of(const std::string& path) {
     return p.stem().string();
 }
 
+// The "merge" object: what the merge of Algorithm 4 did.
+void write_merge_json(const PipelineResult& r, const RunConfig& cfg, JsonWriter& j) {
+    j.key("merge").begin_object();
+    j.key("faces_after_merge").value(static_cast<std::int64_t>(r.merge_report.faces_after_merge));
+    j.key("perturb_merges").value(static_cast<std::int64_t>(r.merge_report.perturb_merges));
+    j.key("moved_vertices").value(static_cast<std::int64_t>(r.merge_report.moved_vertices));
+    j.key("cut_vertices").value(static_cast<std::int64_t>(r.merge_report.cut_vertices));
+    j.key("removed_straight").value(static_cast<std::int64_t>(r.merge_report.removed_straight));
+    j.key("max_move_px").value(r.merge_report.max_move_px);
+    j.key("target_faces").value(static_cast<std::int64_t>(cfg.pipeline.merge.target_faces));
+    j.key("target_reached").value(r.merge_report.target_reached);
+    j.end_object();
+}
+
+// The "voronoi" object of --method voronoi.
+void write_voronoi_json(const PipelineResult& r, JsonWriter& j) {
+    const VoronoiReport& v = r.voronoi.report;
+    j.key("voronoi").begin_object();
+    j.key("consolidated_segments").value(static_cast<std::int64_t>(r.voronoi.segments.size()));
+    j.key("merged_segments").value(static_cast<std::int64_t>(v.merged_segments));
+    j.key("budget_dropped_segments").value(static_cast<std::int64_t>(v.budget_dropped_segments));
+    j.key("anchored_segments").value(static_cast<std::int64_t>(v.anchored_segments));
+    j.key("anchor_pairs").value(static_cast<std::int64_t>(v.anchor_pairs));
+    j.key("dropped_pairs").value(static_cast<std::int64_t>(v.dropped_pairs));
+    j.key("free_centres").value(static_cast<std::int64_t>(v.free_centres));
+    j.key("spacing_px").value(v.spacing_px);
+    j.key("target_faces").value(static_cast<std::int64_t>(v.target_faces));
+    j.key("target_clamped").value(v.target_clamped);
+    j.key("time_ms").value(r.time_ms.voronoi);
+    j.end_object();
+}
+
+// The "options" object: the options that shape the mesh.
+void write_options_json(const RunConfig& cfg, JsonWriter& j) {
+    j.key("options").begin_object();
+    j.key("min_distance_px").value(cfg.pipeline.pslg.min_distance_px);
+    j.key("min_angle_deg").value(cfg.pipeline.min_angle_deg);
+    j.key("graph_angle_deg").value(cfg.pipeline.pslg.min_graph_angle_deg);
+    j.key("perturb").value(cfg.pipeline.merge.perturb);
+    j.key("lsd_scale").value(cfg.pipeline.lsd.scale);
+    j.end_object();
+}
+
+// The "error_merge" object of --objective error.
+void write_error_merge_json(const PipelineResult& r, const RunConfig& cfg, JsonWriter& j) {
+    const ErrorMergeReport& e = r.error_report;
+    j.key("error_merge").begin_object();
+    j.key("added_points").value(static_cast<std::int64_t>(e.added_points));
+    j.key("cost_merges").value(static_cast<std::int64_t>(e.cost_merges));
+    j.key("perturbed_merges").value(static_cast<std::int64_t>(e.perturbed_merges));
+    j.key("star_splits").value(static_cast<std::int64_t>(e.star_splits));
+    j.key("vertex_moves").value(static_cast<std::int64_t>(e.vertex_moves));
+    j.key("stuck").value(e.stuck);
+    j.key("max_merge_cost").value(cfg.pipeline.error.max_merge_cost);
+    j.key("min_contrast").value(cfg.pipeline.error.min_contrast);
+    j.key("dropped_segments").value(static_cast<std::int64_t>(r.dropped_segments.size()));
+    j.key("dropped_segment_indices").begin_array();
+    for (std::size_t i : r.dropped_segment_indices) j.value(static_cast<std::int64_t>(i));
+    j.end_array();
+    j.end_object();
+}
+
+// The "curve" array of several --faces: one point per count.
+void write_curve_json(const PipelineResult& r, JsonWriter& j) {
+    j.key("curve").begin_array();
+    for (const CurvePoint& c : r.curve) {
+        j.begin_object();
+        j.key("target").value(static_cast<std::int64_t>(c.target));
+        j.key("faces").value(static_cast<std::int64_t>(c.polygons.faces.size()));
+        j.key("nrms").value(c.nrms);
+        if (c.nrms_rgb >= 0) j.key("nrms_rgb").value(c.nrms_rgb);
+        j.end_object();
+    }
+    j.end_array();
+}
+
+// The "time_ms" object: each stage's time.
+void write_times_json(const PipelineResult& r, JsonWriter& j) {
+    j.key("time_ms").begin_object();
+    j.key("lsd").value(r.time_ms.lsd);
+    j.key("pslg").value(r.time_ms.pslg);
+    j.key("triangulate").value(r.time_ms.triangulate);
+    j.key("refine").value(r.time_ms.refine);
+    j.key("merge").value(r.time_ms.merge);
+    j.key("colors").value(r.time_ms.colors);
+    j.key("total").value(r.time_ms.total);
+    j.end_object();
+}
+
+// PREFIX.json: the counts and results of every stage, then the objects above.
 std::string json_summary(const std::string& path, const PipelineResult& r, const RunConfig& cfg,
                          const SegmentationScores* scores) {
     JsonWriter j;
@@ -194,78 +284,13 @@ std::string json_summary(const std::string& path, const PipelineResult& r, const
     if (r.nrms_rgb >= 0) j.key("nrms_rgb").value(r.nrms_rgb);
     else j.key("nrms_rgb").null();
     if (scores != nullptr) write_scores_json(*scores, MetricsOptions{}, j);
-    j.key("merge").begin_object();
-    j.key("faces_after_merge").value(static_cast<std::int64_t>(r.merge_report.faces_after_merge));
-    j.key("perturb_merges").value(static_cast<std::int64_t>(r.merge_report.perturb_merges));
-    j.key("moved_vertices").value(static_cast<std::int64_t>(r.merge_report.moved_vertices));
-    j.key("cut_vertices").value(static_cast<std::int64_t>(r.merge_report.cut_vertices));
-    j.key("removed_straight").value(static_cast<std::int64_t>(r.merge_report.removed_straight));
-    j.key("max_move_px").value(r.merge_report.max_move_px);
-    j.key("target_faces").value(static_cast<std::int64_t>(cfg.pipeline.merge.target_faces));
-    j.key("target_reached").value(r.merge_report.target_reached);
-    j.end_object();
-    if (cfg.pipeline.method == Method::voronoi) {
-        const VoronoiReport& v = r.voronoi.report;
-        j.key("voronoi").begin_object();
-        j.key("consolidated_segments").value(static_cast<std::int64_t>(r.voronoi.segments.size()));
-        j.key("merged_segments").value(static_cast<std::int64_t>(v.merged_segments));
-        j.key("budget_dropped_segments").value(static_cast<std::int64_t>(v.budget_dropped_segments));
-        j.key("anchored_segments").value(static_cast<std::int64_t>(v.anchored_segments));
-        j.key("anchor_pairs").value(static_cast<std::int64_t>(v.anchor_pairs));
-        j.key("dropped_pairs").value(static_cast<std::int64_t>(v.dropped_pairs));
-        j.key("free_centres").value(static_cast<std::int64_t>(v.free_centres));
-        j.key("spacing_px").value(v.spacing_px);
-        j.key("target_faces").value(static_cast<std::int64_t>(v.target_faces));
-        j.key("target_clamped").value(v.target_clamped);
-        j.key("time_ms").value(r.time_ms.voronoi);
-        j.end_object();
-    }
-    j.key("options").begin_object();
-    j.key("min_distance_px").value(cfg.pipeline.pslg.min_distance_px);
-    j.key("min_angle_deg").value(cfg.pipeline.min_angle_deg);
-    j.key("graph_angle_deg").value(cfg.pipeline.pslg.min_graph_angle_deg);
-    j.key("perturb").value(cfg.pipeline.merge.perturb);
-    j.key("lsd_scale").value(cfg.pipeline.lsd.scale);
-    j.end_object();
+    write_merge_json(r, cfg, j);
+    if (cfg.pipeline.method == Method::voronoi) write_voronoi_json(r, j);
+    write_options_json(cfg, j);
     j.key("objective").value(cfg.pipeline.objective == MergeObjective::error ? "error" : "faithful");
-    if (cfg.pipeline.objective == MergeObjective::error) {
-        const ErrorMergeReport& e = r.error_report;
-        j.key("error_merge").begin_object();
-        j.key("added_points").value(static_cast<std::int64_t>(e.added_points));
-        j.key("cost_merges").value(static_cast<std::int64_t>(e.cost_merges));
-        j.key("perturbed_merges").value(static_cast<std::int64_t>(e.perturbed_merges));
-        j.key("star_splits").value(static_cast<std::int64_t>(e.star_splits));
-        j.key("vertex_moves").value(static_cast<std::int64_t>(e.vertex_moves));
-        j.key("stuck").value(e.stuck);
-        j.key("max_merge_cost").value(cfg.pipeline.error.max_merge_cost);
-        j.key("min_contrast").value(cfg.pipeline.error.min_contrast);
-        j.key("dropped_segments").value(static_cast<std::int64_t>(r.dropped_segments.size()));
-        j.key("dropped_segment_indices").begin_array();
-        for (std::size_t i : r.dropped_segment_indices) j.value(static_cast<std::int64_t>(i));
-        j.end_array();
-        j.end_object();
-    }
-    if (!r.curve.empty()) {
-        j.key("curve").begin_array();
-        for (const CurvePoint& c : r.curve) {
-            j.begin_object();
-            j.key("target").value(static_cast<std::int64_t>(c.target));
-            j.key("faces").value(static_cast<std::int64_t>(c.polygons.faces.size()));
-            j.key("nrms").value(c.nrms);
-            if (c.nrms_rgb >= 0) j.key("nrms_rgb").value(c.nrms_rgb);
-            j.end_object();
-        }
-        j.end_array();
-    }
-    j.key("time_ms").begin_object();
-    j.key("lsd").value(r.time_ms.lsd);
-    j.key("pslg").value(r.time_ms.pslg);
-    j.key("triangulate").value(r.time_ms.triangulate);
-    j.key("refine").value(r.time_ms.refine);
-    j.key("merge").value(r.time_ms.merge);
-    j.key("colors").value(r.time_ms.colors);
-    j.key("total").value(r.time_ms.total);
-    j.end_object();
+    if (cfg.pipeline.objective == MergeObjective::error) write_error_merge_json(r, cfg, j);
+    if (!r.curve.empty()) write_curve_json(r, j);
+    write_times_json(r, j);
     j.end_object();
     return j.str();
 }
