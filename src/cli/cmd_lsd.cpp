@@ -106,112 +106,122 @@ std::string format_svg(const std::vector<Segment>& segs, std::int32_t w, std::in
     return svg.finish();
 }
 
-}  // namespace
-
-int cmd_lsd(int argc, char** argv) {
+// The command line of `ccm lsd`.
+struct LsdArgs {
     LsdOptions opt;
-    opt.threads = default_threads();
-    std::string in_path, out_path, reg_path, eps_path, svg_path;
+    std::vector<std::string> positional;  ///< IMAGE OUT.txt
+    std::string reg_path, eps_path, svg_path;
     double line_width = 1.5;
-    std::vector<std::string> positional;
+};
+
+// --threads N (argv[i] is "--threads"): -1 when it parses, else the exit code.
+int parse_threads(int argc, char** argv, int& i, LsdArgs& a) {
+    std::int64_t t = 0;
+    if (i + 1 >= argc || !parse_int(argv[i + 1], t) || t < 1 || t > 256)
+        return usage_error(kName, "--threads needs an integer in [1, 256]");
+    a.opt.threads = static_cast<int>(t);
+    ++i;
+    return -1;
+}
+
+// LSD 1.6's one-letter option ("-s") with its value `v`: -1 when it parses, else the exit code.
+int parse_letter_option(const char* option, const char* v, LsdArgs& args) {
+    const char letter = option[1];
+    if (letter == 'R' || letter == 'P' || letter == 'S') {
+        (letter == 'R' ? args.reg_path : letter == 'P' ? args.eps_path : args.svg_path) = v;
+        return -1;
+    }
+    if (letter == 'b') {
+        std::int64_t bins = 0;
+        if (!parse_int(v, bins) || bins <= 0 || bins > (std::int64_t{1} << 30))
+            return usage_error(kName, std::string("-b needs a positive integer, not '") + v + "'");
+        args.opt.n_bins = static_cast<int>(bins);
+        return -1;
+    }
+    double d = 0.0;
+    if (!parse_double(v, d))
+        return usage_error(kName, std::string("option ") + option + " needs a number, not '" + v + "'");
+    LsdOptions& opt = args.opt;
+    switch (letter) {
+        case 's': opt.scale = d; break;
+        case 'c': opt.sigma_scale = d; break;
+        case 'q': opt.quant = d; break;
+        case 'a': opt.angle_tolerance_deg = d; break;
+        case 'e': opt.log_eps = d; break;
+        case 'd': opt.density_threshold = d; break;
+        case 'W': args.line_width = d; break;
+        default: break;
+    }
+    return -1;
+}
+
+// The command line into `args`: -1 when it parses, else the exit code (help included).
+int parse_lsd_args(int argc, char** argv, LsdArgs& args) {
     for (int i = 1; i < argc; ++i) {
         const char* a = argv[i];
         if (is_help(a)) return print_help(kHelpLsd);
         if (a[0] != '-' || a[1] == '\0') {
-            positional.push_back(a);
+            args.positional.push_back(a);
             continue;
         }
         if (std::strcmp(a, "--threads") == 0) {
-            std::int64_t t = 0;
-            if (i + 1 >= argc || !parse_int(argv[i + 1], t) || t < 1 || t > 256)
-                return usage_error(kName, "--threads needs an integer in [1, 256]");
-            opt.threads = static_cast<int>(t);
-            ++i;
+            if (const int rc = parse_threads(argc, argv, i, args); rc != -1) return rc;
             continue;
         }
         if (a[2] != '\0' || !std::strchr("scqaedbRPSW", a[1]))
             return usage_error(kName, std::string("unknown option '") + a + "'");
         if (i + 1 >= argc) return usage_error(kName, std::string("option ") + a + " needs a value");
         const char* v = argv[++i];
-        const char letter = a[1];
-        if (letter == 'R' || letter == 'P' || letter == 'S') {
-            (letter == 'R' ? reg_path : letter == 'P' ? eps_path : svg_path) = v;
-            continue;
-        }
-        if (letter == 'b') {
-            std::int64_t bins = 0;
-            if (!parse_int(v, bins) || bins <= 0 || bins > (std::int64_t{1} << 30))
-                return usage_error(kName,
-                                   std::string("-b needs a positive integer, not '") + v + "'");
-            opt.n_bins = static_cast<int>(bins);
-            continue;
-        }
-        double d = 0.0;
-        if (!parse_double(v, d))
-            return usage_error(kName,
-                               std::string("option ") + a + " needs a number, not '" + v + "'");
-        switch (letter) {
-            case 's':
-                opt.scale = d;
-                break;
-            case 'c':
-                opt.sigma_scale = d;
-                break;
-            case 'q':
-                opt.quant = d;
-                break;
-            case 'a':
-                opt.angle_tolerance_deg = d;
-                break;
-            case 'e':
-                opt.log_eps = d;
-                break;
-            case 'd':
-                opt.density_threshold = d;
-                break;
-            case 'W':
-                line_width = d;
-                break;
-            default:
-                break;
-        }
+        if (const int rc = parse_letter_option(a, v, args); rc != -1) return rc;
     }
-    if (positional.size() != 2)
-        return usage_error(kName, "expected IMAGE and OUT.txt, got " +
-                                      std::to_string(positional.size()) + " file argument(s)");
-    in_path = positional[0];
-    out_path = positional[1];
-    if (!(line_width > 0.0)) return usage_error(kName, "-W needs a positive width");
+    if (args.positional.size() != 2)
+        return usage_error(kName, "expected IMAGE and OUT.txt, got " + std::to_string(args.positional.size()) +
+                                      " file argument(s)");
+    if (!(args.line_width > 0.0)) return usage_error(kName, "-W needs a positive width");
+    return -1;
+}
+
+// OUT.txt, and the region image, EPS and SVG drawings when asked.
+Status write_lsd_outputs(const LsdArgs& a, const std::vector<Segment>& segs, const LsdRegionImage& region,
+                         const Image& image) {
+    Status st = write_output(a.positional[1], format_segments(segs));
+    if (!st.ok()) return st;
+    if (!a.reg_path.empty()) {
+        st = write_output(a.reg_path, format_region_pgm(region));
+        if (!st.ok()) return st;
+    }
+    if (!a.eps_path.empty()) {
+        st = write_output(a.eps_path, format_eps(segs, image.width, image.height, a.line_width));
+        if (!st.ok()) return st;
+    }
+    if (!a.svg_path.empty()) st = write_output(a.svg_path, format_svg(segs, image.width, image.height, a.line_width));
+    return st;
+}
+
+}  // namespace
+
+int cmd_lsd(int argc, char** argv) {
+    LsdArgs a;
+    a.opt.threads = default_threads();
+    if (const int rc = parse_lsd_args(argc, argv, a); rc != -1) return rc;
+    const std::string& in_path = a.positional[0];
 
     std::vector<std::uint8_t> bytes;
     Status st = read_input(in_path, bytes);
     if (!st.ok()) return fail(kName, st);
     Image image;
     const std::string name = in_path == "-" ? std::string("<stdin>") : in_path;
-    st = load_image_from_memory(bytes.data(), bytes.size(), image, opt.limits, name.c_str());
+    st = load_image_from_memory(bytes.data(), bytes.size(), image, a.opt.limits, name.c_str());
     if (!st.ok()) return fail(kName, st);
     bytes = std::vector<std::uint8_t>{};  // released (assigning {} would keep the capacity)
 
     std::vector<Segment> segs;
     LsdWorkspace ws;
     LsdRegionImage region;
-    st = detect_segments(image.view(), opt, segs, ws, reg_path.empty() ? nullptr : &region);
+    st = detect_segments(image.view(), a.opt, segs, ws, a.reg_path.empty() ? nullptr : &region);
     if (!st.ok()) return fail(kName, Status::error(st.code, name + ": " + st.message));
-
-    st = write_output(out_path, format_segments(segs));
+    st = write_lsd_outputs(a, segs, region, image);
     if (!st.ok()) return fail(kName, st);
-    if (!reg_path.empty()) {
-        st = write_output(reg_path, format_region_pgm(region));
-        if (!st.ok()) return fail(kName, st);
-    }
-    if (!eps_path.empty()) {
-        st = write_output(eps_path, format_eps(segs, image.width, image.height, line_width));
-        if (!st.ok()) return fail(kName, st);
-    }
-    if (!svg_path.empty()) {
-        st = write_output(svg_path, format_svg(segs, image.width, image.height, line_width));
-        if (!st.ok()) return fail(kName, st);
-    }
     return kExitOk;
 }
 
