@@ -149,6 +149,69 @@ Status read_vertices(Records& rec, const std::vector<std::string_view>& header, 
     return Status::success();
 }
 
+/// Reads the segment section: endpoints in the numbering of the vertices already read.
+Status read_segments(Records& rec, TriangleInput& out) {
+    const std::int64_t nv = static_cast<std::int64_t>(out.pslg.vertices.size());
+    const std::int64_t base = out.first_number;
+    std::vector<std::string_view> tok;
+    if (!rec.next(tok)) return rec.error("missing the segment section ('<#segments> <#markers>')");
+    std::int64_t ns = 0, smark = 0;
+    CCM_TRY(rec.count(tok[0], ns, "segments"));
+    if (tok.size() > 1) CCM_TRY(rec.integer(tok[1], smark, "the segment marker count"));
+    if (smark != 0 && smark != 1) return rec.error("the segment marker count must be 0 or 1");
+    for (std::int64_t i = 0; i < ns; ++i) {
+        if (!rec.next(tok)) return rec.error("expected " + std::to_string(ns) + " segments, found " + std::to_string(i));
+        if (static_cast<std::int64_t>(tok.size()) < 3 + smark) return rec.error("segment line needs a number and two endpoints");
+        std::int64_t number, a, b, marker = 0;
+        CCM_TRY(rec.integer(tok[0], number, "the segment number"));
+        CCM_TRY(rec.integer(tok[1], a, "an endpoint"));
+        CCM_TRY(rec.integer(tok[2], b, "an endpoint"));
+        if (smark) CCM_TRY(rec.integer(tok[3], marker, "the segment marker"));
+        if (a < base || a >= base + nv || b < base || b >= base + nv)
+            return rec.error("segment endpoint out of range (vertices are " + std::to_string(base) + ".." + std::to_string(base + nv - 1) + ")");
+        out.pslg.segments.push_back({static_cast<std::uint32_t>(a - base), static_cast<std::uint32_t>(b - base)});
+        out.segment_markers.push_back(marker);
+    }
+    return Status::success();
+}
+
+/// Reads the hole section.
+Status read_holes(Records& rec, TriangleInput& out) {
+    std::vector<std::string_view> tok;
+    if (!rec.next(tok)) return rec.error("missing the hole section ('<#holes>')");
+    std::int64_t nh = 0;
+    CCM_TRY(rec.count(tok[0], nh, "holes"));
+    for (std::int64_t i = 0; i < nh; ++i) {
+        if (!rec.next(tok)) return rec.error("expected " + std::to_string(nh) + " holes, found " + std::to_string(i));
+        if (tok.size() < 3) return rec.error("hole line needs a number, x and y");
+        Vec2 h;
+        CCM_TRY(rec.real(tok[1], h.x, "x"));
+        CCM_TRY(rec.real(tok[2], h.y, "y"));
+        out.pslg.holes.push_back(h);
+    }
+    return Status::success();
+}
+
+/// Reads the optional regional attribute / area constraint section (-A, -a without a number).
+Status read_regions(Records& rec, TriangleInput& out) {
+    std::vector<std::string_view> tok;
+    if (!rec.next(tok)) return Status::success();
+    std::int64_t nr = 0;
+    CCM_TRY(rec.count(tok[0], nr, "regions"));
+    for (std::int64_t i = 0; i < nr; ++i) {
+        if (!rec.next(tok)) return rec.error("expected " + std::to_string(nr) + " regions, found " + std::to_string(i));
+        if (tok.size() < 4) return rec.error("region line needs a number, x, y and an attribute or area");
+        TriangleRegion r;
+        CCM_TRY(rec.real(tok[1], r.point.x, "x"));
+        CCM_TRY(rec.real(tok[2], r.point.y, "y"));
+        CCM_TRY(rec.real(tok[3], r.attribute, "the regional attribute"));
+        r.max_area = r.attribute;  // one value serves as both
+        if (tok.size() > 4) CCM_TRY(rec.real(tok[4], r.max_area, "the maximum area"));
+        out.regions.push_back(r);
+    }
+    return Status::success();
+}
+
 }  // namespace
 
 Status parse_node(const std::string& name, const std::string& text, TriangleInput& out) {
@@ -173,54 +236,9 @@ Status parse_poly(const std::string& name, const std::string& text, const std::s
     } else {
         CCM_TRY(read_vertices(rec, tok, out));
     }
-    const std::int64_t nv = static_cast<std::int64_t>(out.pslg.vertices.size());
-    const std::int64_t base = out.first_number;
-    if (!rec.next(tok)) return rec.error("missing the segment section ('<#segments> <#markers>')");
-    std::int64_t ns = 0, smark = 0;
-    CCM_TRY(rec.count(tok[0], ns, "segments"));
-    if (tok.size() > 1) CCM_TRY(rec.integer(tok[1], smark, "the segment marker count"));
-    if (smark != 0 && smark != 1) return rec.error("the segment marker count must be 0 or 1");
-    for (std::int64_t i = 0; i < ns; ++i) {
-        if (!rec.next(tok)) return rec.error("expected " + std::to_string(ns) + " segments, found " + std::to_string(i));
-        if (static_cast<std::int64_t>(tok.size()) < 3 + smark) return rec.error("segment line needs a number and two endpoints");
-        std::int64_t number, a, b, marker = 0;
-        CCM_TRY(rec.integer(tok[0], number, "the segment number"));
-        CCM_TRY(rec.integer(tok[1], a, "an endpoint"));
-        CCM_TRY(rec.integer(tok[2], b, "an endpoint"));
-        if (smark) CCM_TRY(rec.integer(tok[3], marker, "the segment marker"));
-        if (a < base || a >= base + nv || b < base || b >= base + nv)
-            return rec.error("segment endpoint out of range (vertices are " + std::to_string(base) + ".." + std::to_string(base + nv - 1) + ")");
-        out.pslg.segments.push_back({static_cast<std::uint32_t>(a - base), static_cast<std::uint32_t>(b - base)});
-        out.segment_markers.push_back(marker);
-    }
-    if (!rec.next(tok)) return rec.error("missing the hole section ('<#holes>')");
-    std::int64_t nh = 0;
-    CCM_TRY(rec.count(tok[0], nh, "holes"));
-    for (std::int64_t i = 0; i < nh; ++i) {
-        if (!rec.next(tok)) return rec.error("expected " + std::to_string(nh) + " holes, found " + std::to_string(i));
-        if (tok.size() < 3) return rec.error("hole line needs a number, x and y");
-        Vec2 h;
-        CCM_TRY(rec.real(tok[1], h.x, "x"));
-        CCM_TRY(rec.real(tok[2], h.y, "y"));
-        out.pslg.holes.push_back(h);
-    }
-    // The optional regional attribute / area constraint section (-A, -a without a number).
-    if (rec.next(tok)) {
-        std::int64_t nr = 0;
-        CCM_TRY(rec.count(tok[0], nr, "regions"));
-        for (std::int64_t i = 0; i < nr; ++i) {
-            if (!rec.next(tok)) return rec.error("expected " + std::to_string(nr) + " regions, found " + std::to_string(i));
-            if (tok.size() < 4) return rec.error("region line needs a number, x, y and an attribute or area");
-            TriangleRegion r;
-            CCM_TRY(rec.real(tok[1], r.point.x, "x"));
-            CCM_TRY(rec.real(tok[2], r.point.y, "y"));
-            CCM_TRY(rec.real(tok[3], r.attribute, "the regional attribute"));
-            r.max_area = r.attribute;  // one value serves as both
-            if (tok.size() > 4) CCM_TRY(rec.real(tok[4], r.max_area, "the maximum area"));
-            out.regions.push_back(r);
-        }
-    }
-    return Status::success();
+    CCM_TRY(read_segments(rec, out));
+    CCM_TRY(read_holes(rec, out));
+    return read_regions(rec, out);
 }
 
 Status parse_ele(const std::string& name, const std::string& text, int first_vertex, std::size_t vertex_count,
