@@ -444,24 +444,25 @@ private:
     char* end_ = nullptr;
 };
 
-}  // namespace
-
-void format_outputs(const TriMesh& mesh, const TriangleInput& input, const TriangleCarry& carry, int first,
-                    bool want_edge, bool want_neigh, bool want_poly, TriangleOutput& out) {
-    const std::size_t nv = mesh.vertices.size(), nt = mesh.triangles.size(), nva = input.attribute_count;
-    const std::int64_t base = first;
-    // .node: number, x, y, attributes, marker.
-    RecordWriter node(out.node, 64 + nv * (52 + 25 * nva));
+// .node: number, x, y, attributes, marker.
+void format_node(const TriMesh& mesh, const TriangleInput& input, const TriangleCarry& carry, std::int64_t base,
+                 std::string& out) {
+    const std::size_t nv = mesh.vertices.size(), nva = input.attribute_count;
+    RecordWriter node(out, 64 + nv * (52 + 25 * nva));
     node.integer(static_cast<std::int64_t>(nv)).then_integer(2).then_integer(static_cast<std::int64_t>(nva)).then_integer(1).end_line();
     for (std::size_t v = 0; v < nv; ++v) {
         node.integer(static_cast<std::int64_t>(v) + base).then_real(mesh.vertices[v].x).then_real(mesh.vertices[v].y);
         for (std::size_t a = 0; a < nva; ++a) node.then_real(v < carry.vertex_attributes.size() ? carry.vertex_attributes[v][a] : 0.0);
         node.then_integer(v < carry.vertex_markers.size() ? carry.vertex_markers[v] : 0).end_line();
     }
-    // .ele: number, three corners, triangle attributes.
+}
+
+// .ele: number, three corners, triangle attributes.
+void format_ele(const TriMesh& mesh, const TriangleCarry& carry, std::int64_t base, std::string& out) {
+    const std::size_t nt = mesh.triangles.size();
     const std::size_t na =
         nt > 0 && carry.triangle_attributes.size() == nt * carry.triangle_attribute_count ? carry.triangle_attribute_count : 0;
-    RecordWriter ele(out.ele, 64 + nt * (32 + 25 * na));
+    RecordWriter ele(out, 64 + nt * (32 + 25 * na));
     ele.integer(static_cast<std::int64_t>(nt)).then_integer(3).then_integer(static_cast<std::int64_t>(na)).end_line();
     for (std::size_t t = 0; t < nt; ++t) {
         const auto& v = mesh.triangles[t];
@@ -469,57 +470,83 @@ void format_outputs(const TriMesh& mesh, const TriangleInput& input, const Trian
         for (std::size_t a = 0; a < na; ++a) ele.then_real(carry.triangle_attributes[t * na + a]);
         ele.end_line();
     }
-    // Edges, each once, with boundary markers; the constrained ones are the .poly's segments.
+}
+
+// The mesh's edges, each once, with boundary markers (the lines of .edge when asked), and the
+// constrained ones among them (the segment lines of .poly when asked); counts for the headers.
+struct EdgeRecords {
     std::string edge_lines, segment_lines;
-    std::int64_t ne = 0, nseg = 0;
-    {  // the writers give the strings their length when they go
-        RecordWriter edges(edge_lines, want_edge ? 16 + nt * 40 : 0), segments(segment_lines, want_poly ? 16 + nt * 8 : 0);
-        for (std::size_t t = 0; t < nt; ++t)
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t s = mesh.neighbours[t][k];
-                if (s != kNoIndex && s < t) continue;
-                const bool segment = want_poly && mesh.constrained[t][k];
-                if (!want_edge && !segment) {
-                    ++ne;
-                    continue;
-                }
-                const std::uint32_t a = mesh.triangles[t][(k + 1) % 3], b = mesh.triangles[t][(k + 2) % 3];
-                // An edge on an input segment has its marker; other boundary edges 1, the rest 0.
-                const auto found = carry.segment_markers.find(edge_key(a, b));
-                std::int64_t marker = found != carry.segment_markers.end() ? found->second : 0;
-                if (marker == 0 && s == kNoIndex) marker = 1;
-                if (want_edge) edges.integer(ne + base).then_integer(a + base).then_integer(b + base).then_integer(marker).end_line();
-                ++ne;
-                if (segment) {
-                    segments.integer(nseg + base).then_integer(a + base).then_integer(b + base).then_integer(marker).end_line();
-                    ++nseg;
-                }
+    std::int64_t edges = 0, segments = 0;
+};
+
+void format_edge_records(const TriMesh& mesh, const TriangleCarry& carry, std::int64_t base, bool want_edge,
+                         bool want_poly, EdgeRecords& r) {
+    const std::size_t nt = mesh.triangles.size();
+    // The writers give the strings their length when they go, at the end of this function.
+    RecordWriter edges(r.edge_lines, want_edge ? 16 + nt * 40 : 0), segments(r.segment_lines, want_poly ? 16 + nt * 8 : 0);
+    for (std::size_t t = 0; t < nt; ++t)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t s = mesh.neighbours[t][k];
+            if (s != kNoIndex && s < t) continue;
+            const bool segment = want_poly && mesh.constrained[t][k];
+            if (!want_edge && !segment) {
+                ++r.edges;
+                continue;
             }
-    }
-    if (want_edge) {
-        RecordWriter(out.edge, 16 + edge_lines.size()).integer(ne).then_integer(1).end_line().text(edge_lines);
-    }
-    if (want_poly) {
-        RecordWriter poly(out.poly, 64 + segment_lines.size() + 60 * input.pslg.holes.size());
-        poly.integer(0).then_integer(2).then_integer(static_cast<std::int64_t>(nva)).then_integer(1).end_line();
-        poly.integer(nseg).then_integer(1).end_line();
-        poly.text(segment_lines);
-        poly.integer(static_cast<std::int64_t>(input.pslg.holes.size())).end_line();
-        for (std::size_t h = 0; h < input.pslg.holes.size(); ++h)
-            poly.integer(static_cast<std::int64_t>(h) + base).then_real(input.pslg.holes[h].x).then_real(input.pslg.holes[h].y).end_line();
-    }
-    if (want_neigh) {
-        RecordWriter neigh(out.neigh, 16 + nt * 32);
-        neigh.integer(static_cast<std::int64_t>(nt)).then_integer(3).end_line();
-        for (std::size_t t = 0; t < nt; ++t) {
-            neigh.integer(static_cast<std::int64_t>(t) + base);
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t s = mesh.neighbours[t][k];
-                neigh.then_integer(s == kNoIndex ? -1 : s + base);
+            const std::uint32_t a = mesh.triangles[t][(k + 1) % 3], b = mesh.triangles[t][(k + 2) % 3];
+            // An edge on an input segment has its marker; other boundary edges 1, the rest 0.
+            const auto found = carry.segment_markers.find(edge_key(a, b));
+            std::int64_t marker = found != carry.segment_markers.end() ? found->second : 0;
+            if (marker == 0 && s == kNoIndex) marker = 1;
+            if (want_edge) edges.integer(r.edges + base).then_integer(a + base).then_integer(b + base).then_integer(marker).end_line();
+            ++r.edges;
+            if (segment) {
+                segments.integer(r.segments + base).then_integer(a + base).then_integer(b + base).then_integer(marker).end_line();
+                ++r.segments;
             }
-            neigh.end_line();
         }
+}
+
+// .poly: no vertices (they are in .node), the segments, the holes.
+void format_poly(const TriangleInput& input, const EdgeRecords& r, std::int64_t base, std::string& out) {
+    RecordWriter poly(out, 64 + r.segment_lines.size() + 60 * input.pslg.holes.size());
+    poly.integer(0).then_integer(2).then_integer(static_cast<std::int64_t>(input.attribute_count)).then_integer(1).end_line();
+    poly.integer(r.segments).then_integer(1).end_line();
+    poly.text(r.segment_lines);
+    poly.integer(static_cast<std::int64_t>(input.pslg.holes.size())).end_line();
+    for (std::size_t h = 0; h < input.pslg.holes.size(); ++h)
+        poly.integer(static_cast<std::int64_t>(h) + base).then_real(input.pslg.holes[h].x).then_real(input.pslg.holes[h].y).end_line();
+}
+
+// .neigh: each triangle's three neighbours, -1 on the boundary.
+void format_neigh(const TriMesh& mesh, std::int64_t base, std::string& out) {
+    const std::size_t nt = mesh.triangles.size();
+    RecordWriter neigh(out, 16 + nt * 32);
+    neigh.integer(static_cast<std::int64_t>(nt)).then_integer(3).end_line();
+    for (std::size_t t = 0; t < nt; ++t) {
+        neigh.integer(static_cast<std::int64_t>(t) + base);
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t s = mesh.neighbours[t][k];
+            neigh.then_integer(s == kNoIndex ? -1 : s + base);
+        }
+        neigh.end_line();
     }
+}
+
+}  // namespace
+
+void format_outputs(const TriMesh& mesh, const TriangleInput& input, const TriangleCarry& carry, int first,
+                    bool want_edge, bool want_neigh, bool want_poly, TriangleOutput& out) {
+    const std::int64_t base = first;
+    format_node(mesh, input, carry, base, out.node);
+    format_ele(mesh, carry, base, out.ele);
+    EdgeRecords records;
+    format_edge_records(mesh, carry, base, want_edge, want_poly, records);
+    if (want_edge) {
+        RecordWriter(out.edge, 16 + records.edge_lines.size()).integer(records.edges).then_integer(1).end_line().text(records.edge_lines);
+    }
+    if (want_poly) format_poly(input, records, base, out.poly);
+    if (want_neigh) format_neigh(mesh, base, out.neigh);
 }
 
 }  // namespace ccm::cli
