@@ -48,52 +48,71 @@ std::string extension_of(const std::string& path) {
     return lower(path.substr(dot + 1));
 }
 
-}  // namespace
-
-int cmd_convert(int argc, char** argv) {
-    const char* const name = "convert";
+// The command line of `ccm convert`.
+struct ConvertArgs {
     bool gray = false;
-    std::string format;
-    std::vector<std::string> paths;
+    std::string format;              ///< lower case; empty: from OUT's extension
+    std::vector<std::string> paths;  ///< IN OUT
+};
+
+// The command line into `a`: -1 when it parses, else the exit code (help included).
+int parse_convert_args(int argc, char** argv, ConvertArgs& a) {
+    const char* const name = "convert";
     bool options_done = false;
     for (int i = 1; i < argc; ++i) {
         const char* arg = argv[i];
         if (options_done || arg[0] != '-' || std::strcmp(arg, "-") == 0) {
-            paths.emplace_back(arg);
+            a.paths.emplace_back(arg);
         } else if (std::strcmp(arg, "--") == 0) {
             options_done = true;
         } else if (is_help(arg)) {
             return print_help(kHelpConvert);
         } else if (std::strcmp(arg, "--gray") == 0) {
-            gray = true;
+            a.gray = true;
         } else if (std::strcmp(arg, "--format") == 0 || std::strncmp(arg, "--format=", 9) == 0) {
             if (arg[8] == '=') {
-                format = lower(arg + 9);
+                a.format = lower(arg + 9);
             } else {
                 if (i + 1 >= argc) return usage_error(name, "--format needs a value (png, pgm, ppm or pnm)");
-                format = lower(argv[++i]);
+                a.format = lower(argv[++i]);
             }
-            if (!known_format(format))
-                return usage_error(name, "unknown format '" + format + "' (use png, pgm, ppm or pnm)");
+            if (!known_format(a.format))
+                return usage_error(name, "unknown format '" + a.format + "' (use png, pgm, ppm or pnm)");
         } else {
             return usage_error(name, std::string("unknown option '") + arg + "'");
         }
     }
-    if (paths.size() != 2)
-        return usage_error(name, "expected an input and an output file, got " + std::to_string(paths.size()) +
+    if (a.paths.size() != 2)
+        return usage_error(name, "expected an input and an output file, got " + std::to_string(a.paths.size()) +
                                      " file argument(s)");
-    const std::string& in = paths[0];
-    const std::string& out = paths[1];
-    if (format.empty()) {
-        if (out == "-") {
-            format = "png";
-        } else {
-            format = extension_of(out);
-            if (!known_format(format))
-                return usage_error(name, out + ": cannot tell the output format from the extension "
-                                               "(use .png, .pgm, .ppm, .pnm or --format)");
-        }
+    return -1;
+}
+
+// Without --format: PNG for standard output, else OUT's extension. -1 when known, else the
+// exit code.
+int resolve_format(ConvertArgs& a) {
+    const std::string& out = a.paths[1];
+    if (!a.format.empty()) return -1;
+    if (out == "-") {
+        a.format = "png";
+        return -1;
     }
+    a.format = extension_of(out);
+    if (!known_format(a.format))
+        return usage_error("convert", out + ": cannot tell the output format from the extension "
+                                            "(use .png, .pgm, .ppm, .pnm or --format)");
+    return -1;
+}
+
+}  // namespace
+
+int cmd_convert(int argc, char** argv) {
+    const char* const name = "convert";
+    ConvertArgs a;
+    if (const int rc = parse_convert_args(argc, argv, a); rc != -1) return rc;
+    if (const int rc = resolve_format(a); rc != -1) return rc;
+    const std::string& in = a.paths[0];
+    const std::string& out = a.paths[1];
 
     std::vector<std::uint8_t> bytes;
     Status s = read_input(in, bytes);
@@ -103,14 +122,14 @@ int cmd_convert(int argc, char** argv) {
     if (!s) return fail(name, s);
     bytes.clear();
     bytes.shrink_to_fit();
-    if (gray && image.channels != 1) {
+    if (a.gray && image.channels != 1) {
         Image g;
         s = to_gray(image.view(), g);
         if (!s) return fail(name, s);
         image = std::move(g);
     }
     std::vector<std::uint8_t> encoded;
-    s = encode_image(image.view(), format, encoded);
+    s = encode_image(image.view(), a.format, encoded);
     if (!s) return fail(name, Status::error(s.code, (out == "-" ? std::string("<stdout>") : out) + ": " + s.message));
     s = write_output(out, encoded.data(), encoded.size());
     if (!s) return fail(name, s);
