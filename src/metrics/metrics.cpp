@@ -248,64 +248,97 @@ Status labels_from_image(const ImageView& image, LabelImage& out) {
     return Status::success();
 }
 
+namespace {
+
+// The header fields of a BSDS .seg file that shape the label image.
+struct SegHeader {
+    std::int64_t width = -1, height = -1, segments = -1, flipflop = 0;
+};
+
+// The next line that is not blank (without its '\r'), counting every line in line_no; false
+// at the end of the text.
+bool next_seg_line(const std::string& text, std::size_t& pos, std::size_t& line_no, std::string& line) {
+    while (pos < text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string::npos) end = text.size();
+        line = text.substr(pos, end - pos);
+        pos = end + 1;
+        ++line_no;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.find_first_not_of(" \t") != std::string::npos) return true;
+    }
+    return false;
+}
+
+bool is_seg_data_line(const std::string& line) {
+    return line.compare(0, 4, "data") == 0 && line.find_first_not_of(" \t", 4) == std::string::npos;
+}
+
+// A header line "key value": width, height, segments and flipflop are kept; the other header
+// lines (format, date, image, user, gray, invert) carry no labels.
+void read_seg_header_line(const std::string& line, SegHeader& h) {
+    char key[32] = {0};
+    long long v = 0;
+    if (std::sscanf(line.c_str(), "%31s %lld", key, &v) != 2) return;
+    if (std::strcmp(key, "width") == 0) h.width = v;
+    else if (std::strcmp(key, "height") == 0) h.height = v;
+    else if (std::strcmp(key, "segments") == 0) h.segments = v;
+    else if (std::strcmp(key, "flipflop") == 0) h.flipflop = v;
+}
+
+// One run of the data section, "label row first_col last_col", into `out` (each pixel once):
+// empty when it fits, else why not.
+std::string read_seg_run(const std::string& line, const SegHeader& h, std::vector<std::uint8_t>& seen,
+                         LabelImage& out, std::size_t& covered) {
+    long long s = 0, r = 0, c0 = 0, c1 = 0;
+    char extra = 0;
+    if (std::sscanf(line.c_str(), "%lld %lld %lld %lld %c", &s, &r, &c0, &c1, &extra) != 4)
+        return "expected 'label row first_col last_col'";
+    if (s < 0 || s > 0xFFFFFFFFLL || (h.segments >= 0 && s >= h.segments))
+        return "label " + std::to_string(s) + " out of range";
+    if (r < 0 || r >= h.height || c0 < 0 || c1 < c0 || c1 >= h.width)
+        return "run outside the " + std::to_string(h.width) + "x" + std::to_string(h.height) + " image";
+    for (long long c = c0; c <= c1; ++c) {
+        const std::size_t p = static_cast<std::size_t>(r * h.width + c);
+        if (seen[p]) return "pixel (" + std::to_string(c) + ", " + std::to_string(r) + ") labelled twice";
+        seen[p] = 1;
+        out.labels[p] = static_cast<std::uint32_t>(s);
+    }
+    covered += static_cast<std::size_t>(c1 - c0 + 1);
+    return std::string();
+}
+
+}  // namespace
+
 Status parse_bsds_seg(const std::string& text, const std::string& what, LabelImage& out, const Limits& limits) {
     out = LabelImage{};
     const auto bad = [&](std::size_t line, const std::string& why) {
         out = LabelImage{};
         return Status::error(StatusCode::decode_error, what + ":" + std::to_string(line) + ": " + why);
     };
-    std::int64_t width = -1, height = -1, segments = -1, flipflop = 0;
-    std::size_t pos = 0, line_no = 0;
+    SegHeader h;
+    std::size_t pos = 0, line_no = 0, covered = 0;
     bool in_data = false;
-    std::vector<std::uint8_t> seen;
-    std::size_t covered = 0;
-    while (pos < text.size()) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string::npos) end = text.size();
-        std::string line = text.substr(pos, end - pos);
-        pos = end + 1;
-        ++line_no;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (line.find_first_not_of(" \t") == std::string::npos) continue;
-        if (!in_data) {
-            char key[32] = {0};
-            long long v = 0;
-            if (line.compare(0, 4, "data") == 0 && line.find_first_not_of(" \t", 4) == std::string::npos) {
-                if (width <= 0 || height <= 0) return bad(line_no, "'data' before a positive width and height");
-                if (width > limits.max_dimension || height > limits.max_dimension || width * height > limits.max_pixels)
-                    return Status::error(StatusCode::limit_exceeded, what + ": " + std::to_string(width) + "x" +
-                                                                       std::to_string(height) + " exceeds the limits");
-                if (flipflop != 0) return bad(line_no, "flipflop images are not supported");
-                seen.assign(static_cast<std::size_t>(width * height), 0);
-                out.width = static_cast<std::int32_t>(width);
-                out.height = static_cast<std::int32_t>(height);
-                out.labels.assign(seen.size(), 0);
-                in_data = true;
-                continue;
-            }
-            if (std::sscanf(line.c_str(), "%31s %lld", key, &v) == 2) {
-                if (std::strcmp(key, "width") == 0) width = v;
-                else if (std::strcmp(key, "height") == 0) height = v;
-                else if (std::strcmp(key, "segments") == 0) segments = v;
-                else if (std::strcmp(key, "flipflop") == 0) flipflop = v;
-            }
-            continue;  // other header lines (format, date, image, user, gray, invert) carry no labels
+    std::vector<std::uint8_t> seen;  // pixels labelled so far
+    std::string line;
+    while (next_seg_line(text, pos, line_no, line)) {
+        if (in_data) {
+            const std::string why = read_seg_run(line, h, seen, out, covered);
+            if (!why.empty()) return bad(line_no, why);
+        } else if (is_seg_data_line(line)) {
+            if (h.width <= 0 || h.height <= 0) return bad(line_no, "'data' before a positive width and height");
+            if (h.width > limits.max_dimension || h.height > limits.max_dimension || h.width * h.height > limits.max_pixels)
+                return Status::error(StatusCode::limit_exceeded, what + ": " + std::to_string(h.width) + "x" +
+                                                                   std::to_string(h.height) + " exceeds the limits");
+            if (h.flipflop != 0) return bad(line_no, "flipflop images are not supported");
+            seen.assign(static_cast<std::size_t>(h.width * h.height), 0);
+            out.width = static_cast<std::int32_t>(h.width);
+            out.height = static_cast<std::int32_t>(h.height);
+            out.labels.assign(seen.size(), 0);
+            in_data = true;
+        } else {
+            read_seg_header_line(line, h);
         }
-        long long s = 0, r = 0, c0 = 0, c1 = 0;
-        char extra = 0;
-        if (std::sscanf(line.c_str(), "%lld %lld %lld %lld %c", &s, &r, &c0, &c1, &extra) != 4)
-            return bad(line_no, "expected 'label row first_col last_col'");
-        if (s < 0 || s > 0xFFFFFFFFLL || (segments >= 0 && s >= segments))
-            return bad(line_no, "label " + std::to_string(s) + " out of range");
-        if (r < 0 || r >= height || c0 < 0 || c1 < c0 || c1 >= width)
-            return bad(line_no, "run outside the " + std::to_string(width) + "x" + std::to_string(height) + " image");
-        for (long long c = c0; c <= c1; ++c) {
-            const std::size_t p = static_cast<std::size_t>(r * width + c);
-            if (seen[p]) return bad(line_no, "pixel (" + std::to_string(c) + ", " + std::to_string(r) + ") labelled twice");
-            seen[p] = 1;
-            out.labels[p] = static_cast<std::uint32_t>(s);
-        }
-        covered += static_cast<std::size_t>(c1 - c0 + 1);
     }
     if (!in_data) return bad(line_no, "no 'data' line (not a .seg file?)");
     if (covered != seen.size()) {
