@@ -125,6 +125,88 @@ std::string hex_colour(const double* c, std::int32_t channels) {
     return s;
 }
 
+// "OFF" and the counts (on its line or the next): the vertex and face counts, at most 2^26 each.
+Status read_off_header(OffLexer& lex, const char* name, Line& line, std::size_t& nv, std::size_t& nf) {
+    if (!lex.next(line)) return lex.error(1, "empty file, expected the header \"OFF\"");
+    if (line.tokens[0] != "OFF")
+        return lex.error(line.number, "expected the header \"OFF\", found \"" + line.tokens[0].substr(0, 32) + "\"");
+    std::vector<std::string> counts(line.tokens.begin() + 1, line.tokens.end());
+    std::size_t count_line = line.number;
+    if (counts.empty()) {
+        if (!lex.next(line)) return lex.error(count_line, "missing the vertex and face counts");
+        counts = line.tokens;
+        count_line = line.number;
+    }
+    std::size_t ne = 0;
+    if (counts.size() < 2 || !parse_count(counts[0], nv) || !parse_count(counts[1], nf) ||
+        (counts.size() > 2 && !parse_count(counts[2], ne)))
+        return lex.error(count_line, "expected \"vertices faces edges\" counts");
+    if (nv > kMaxOffCount || nf > kMaxOffCount)
+        return Status::error(StatusCode::limit_exceeded, std::string(name) + ": " + std::to_string(nv) +
+                                                             " vertices and " + std::to_string(nf) +
+                                                             " faces exceed the limit of 2^26");
+    return Status::success();
+}
+
+// nv lines "x y z" (z ignored) into m.vertices; the reservation is bounded by the text's size.
+// `line` is the last line read, before and after.
+Status read_off_vertices(OffLexer& lex, std::size_t nv, std::size_t text_size, Line& line, PolygonMesh& m) {
+    m.vertices.reserve(std::min(nv, text_size / 4 + 1));
+    for (std::size_t i = 0; i < nv; ++i) {
+        if (!lex.next(line))
+            return lex.error(line.number, "the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+        double x = 0, y = 0, z = 0;
+        if (line.tokens.size() < 3 || !parse_number(line.tokens[0], x) || !parse_number(line.tokens[1], y) ||
+            !parse_number(line.tokens[2], z))
+            return lex.error(line.number, "vertex " + std::to_string(i) + ": expected three finite numbers \"x y z\"");
+        m.vertices.push_back({x, y});
+    }
+    return Status::success();
+}
+
+// nf lines "n v1 .. vn" (n >= 3, indices of m.vertices) into m.faces.
+Status read_off_faces(OffLexer& lex, std::size_t nf, std::size_t text_size, Line& line, PolygonMesh& m) {
+    const std::size_t nv = m.vertices.size();
+    m.faces.reserve(std::min(nf, text_size / 8 + 1));
+    for (std::size_t j = 0; j < nf; ++j) {
+        if (!lex.next(line))
+            return lex.error(line.number, "the file ends after " + std::to_string(j) + " of " + std::to_string(nf) + " faces");
+        std::size_t n = 0;
+        if (!parse_count(line.tokens[0], n) || n < 3)
+            return lex.error(line.number, "face " + std::to_string(j) + ": expected a vertex count >= 3");
+        if (line.tokens.size() < n + 1)
+            return lex.error(line.number, "face " + std::to_string(j) + ": " + std::to_string(n) +
+                                              " vertices announced, " + std::to_string(line.tokens.size() - 1) + " given");
+        std::vector<std::uint32_t> f(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            std::size_t v = 0;
+            if (!parse_count(line.tokens[k + 1], v) || v >= nv)
+                return lex.error(line.number, "face " + std::to_string(j) + ": vertex index \"" +
+                                                  line.tokens[k + 1].substr(0, 32) + "\" is not in 0.." +
+                                                  std::to_string(nv == 0 ? 0 : nv - 1));
+            f[k] = static_cast<std::uint32_t>(v);
+        }
+        m.faces.push_back(std::move(f));
+    }
+    return Status::success();
+}
+
+// Skips the trailing lines (edges of some writers) and reads the constrained-edge comments
+// the lexer collected on the way.
+Status read_constrained_edges(OffLexer& lex, PolygonMesh& m) {
+    const std::size_t nv = m.vertices.size();
+    Line line;
+    while (lex.next(line)) {
+    }
+    for (const Line& c : lex.constrained()) {
+        std::size_t a = 0, b = 0;
+        if (c.tokens.size() != 2 || !parse_count(c.tokens[0], a) || !parse_count(c.tokens[1], b) || a >= nv || b >= nv)
+            return lex.error(c.number, "bad constrained edge, expected two vertex indices");
+        m.constrained_edges.push_back({static_cast<std::uint32_t>(std::min(a, b)), static_cast<std::uint32_t>(std::max(a, b))});
+    }
+    return Status::success();
+}
+
 }  // namespace
 
 Status write_off(const PolygonMesh& mesh, std::string& out) {
@@ -147,65 +229,13 @@ Status write_off(const PolygonMesh& mesh, std::string& out) {
 Status read_off(const std::string& text, PolygonMesh& out, const char* name) {
     out = PolygonMesh{};
     OffLexer lex(text, name);
-    Line line;
-    if (!lex.next(line)) return lex.error(1, "empty file, expected the header \"OFF\"");
-    if (line.tokens[0] != "OFF")
-        return lex.error(line.number, "expected the header \"OFF\", found \"" + line.tokens[0].substr(0, 32) + "\"");
-    std::vector<std::string> counts(line.tokens.begin() + 1, line.tokens.end());
-    std::size_t count_line = line.number;
-    if (counts.empty()) {
-        if (!lex.next(line)) return lex.error(count_line, "missing the vertex and face counts");
-        counts = line.tokens;
-        count_line = line.number;
-    }
-    std::size_t nv = 0, nf = 0, ne = 0;
-    if (counts.size() < 2 || !parse_count(counts[0], nv) || !parse_count(counts[1], nf) ||
-        (counts.size() > 2 && !parse_count(counts[2], ne)))
-        return lex.error(count_line, "expected \"vertices faces edges\" counts");
-    if (nv > kMaxOffCount || nf > kMaxOffCount)
-        return Status::error(StatusCode::limit_exceeded, std::string(name) + ": " + std::to_string(nv) +
-                                                             " vertices and " + std::to_string(nf) +
-                                                             " faces exceed the limit of 2^26");
+    Line line;  // the last line read: an early end of the file is reported at it
+    std::size_t nv = 0, nf = 0;
+    if (const Status st = read_off_header(lex, name, line, nv, nf); !st) return st;
     PolygonMesh m;
-    m.vertices.reserve(std::min(nv, text.size() / 4 + 1));
-    for (std::size_t i = 0; i < nv; ++i) {
-        if (!lex.next(line))
-            return lex.error(line.number, "the file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
-        double x = 0, y = 0, z = 0;
-        if (line.tokens.size() < 3 || !parse_number(line.tokens[0], x) || !parse_number(line.tokens[1], y) ||
-            !parse_number(line.tokens[2], z))
-            return lex.error(line.number, "vertex " + std::to_string(i) + ": expected three finite numbers \"x y z\"");
-        m.vertices.push_back({x, y});
-    }
-    m.faces.reserve(std::min(nf, text.size() / 8 + 1));
-    for (std::size_t j = 0; j < nf; ++j) {
-        if (!lex.next(line))
-            return lex.error(line.number, "the file ends after " + std::to_string(j) + " of " + std::to_string(nf) + " faces");
-        std::size_t n = 0;
-        if (!parse_count(line.tokens[0], n) || n < 3)
-            return lex.error(line.number, "face " + std::to_string(j) + ": expected a vertex count >= 3");
-        if (line.tokens.size() < n + 1)
-            return lex.error(line.number, "face " + std::to_string(j) + ": " + std::to_string(n) +
-                                              " vertices announced, " + std::to_string(line.tokens.size() - 1) + " given");
-        std::vector<std::uint32_t> f(n);
-        for (std::size_t k = 0; k < n; ++k) {
-            std::size_t v = 0;
-            if (!parse_count(line.tokens[k + 1], v) || v >= nv)
-                return lex.error(line.number, "face " + std::to_string(j) + ": vertex index \"" +
-                                                  line.tokens[k + 1].substr(0, 32) + "\" is not in 0.." +
-                                                  std::to_string(nv == 0 ? 0 : nv - 1));
-            f[k] = static_cast<std::uint32_t>(v);
-        }
-        m.faces.push_back(std::move(f));
-    }
-    while (lex.next(line)) {
-    }  // trailing lines (edges of some writers) are ignored, constrained-edge comments collected
-    for (const Line& c : lex.constrained()) {
-        std::size_t a = 0, b = 0;
-        if (c.tokens.size() != 2 || !parse_count(c.tokens[0], a) || !parse_count(c.tokens[1], b) || a >= nv || b >= nv)
-            return lex.error(c.number, "bad constrained edge, expected two vertex indices");
-        m.constrained_edges.push_back({static_cast<std::uint32_t>(std::min(a, b)), static_cast<std::uint32_t>(std::max(a, b))});
-    }
+    if (const Status st = read_off_vertices(lex, nv, text.size(), line, m); !st) return st;
+    if (const Status st = read_off_faces(lex, nf, text.size(), line, m); !st) return st;
+    if (const Status st = read_constrained_edges(lex, m); !st) return st;
     out = std::move(m);
     return Status::success();
 }
