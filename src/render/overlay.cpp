@@ -41,19 +41,9 @@ void draw_edge(Vec2 a, Vec2 b, double half_width, Rgb8 colour, double opacity, I
     }
 }
 
-}  // namespace
-
-Status render_overlay(const ImageView& photo, const PolygonMesh& mesh, const OverlayOptions& options,
-                      Image& out) {
-    out = Image{};
-    Status st = check_view(photo, Limits{}, "photo");
-    if (!st) return st;
-    if (!std::isfinite(options.line_width_px) || !(options.line_width_px > 0) ||
-        options.line_width_px > 1000)
-        return bad("overlay: line width must be in (0, 1000] px");
-    if (!(options.opacity >= 0 && options.opacity <= 1)) return bad("overlay: opacity must be in [0, 1]");
-
-    std::vector<Edge> edges;
+// The mesh's edges, each once and sorted, and its constrained edges apart (drawn in their own
+// colour, over the others).
+Status collect_overlay_edges(const PolygonMesh& mesh, std::vector<Edge>& edges, std::vector<Edge>& constrained) {
     for (std::size_t j = 0; j < mesh.faces.size(); ++j) {
         const auto& f = mesh.faces[j];
         for (std::size_t i = 0; i < f.size(); ++i) {
@@ -66,7 +56,6 @@ Status render_overlay(const ImageView& photo, const PolygonMesh& mesh, const Ove
             if (a != b) edges.push_back({std::min(a, b), std::max(a, b)});
         }
     }
-    std::vector<Edge> constrained;
     for (Edge e : mesh.constrained_edges) {
         if (e.first >= mesh.vertices.size() || e.second >= mesh.vertices.size())
             return bad("overlay: a constrained edge refers to a vertex the mesh does not have");
@@ -76,9 +65,13 @@ Status render_overlay(const ImageView& photo, const PolygonMesh& mesh, const Ove
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     std::sort(constrained.begin(), constrained.end());
     constrained.erase(std::unique(constrained.begin(), constrained.end()), constrained.end());
+    return Status::success();
+}
 
+// The photo as 8-bit RGB (gray repeated in the three channels), the canvas of the overlay.
+Status photo_as_rgb(const ImageView& photo, Image& out) {
     Image u8;
-    st = to_u8(photo, u8);
+    Status st = to_u8(photo, u8);
     if (!st) return st;
     st = out.resize(photo.width, photo.height, 3, SampleType::u8);
     if (!st) return st;
@@ -93,6 +86,26 @@ Status render_overlay(const ImageView& photo, const PolygonMesh& mesh, const Ove
             dst[3 * p] = dst[3 * p + 1] = dst[3 * p + 2] = s[0];
         }
     }
+    return Status::success();
+}
+
+}  // namespace
+
+Status render_overlay(const ImageView& photo, const PolygonMesh& mesh, const OverlayOptions& options,
+                      Image& out) {
+    out = Image{};
+    Status st = check_view(photo, Limits{}, "photo");
+    if (!st) return st;
+    if (!std::isfinite(options.line_width_px) || !(options.line_width_px > 0) ||
+        options.line_width_px > 1000)
+        return bad("overlay: line width must be in (0, 1000] px");
+    if (!(options.opacity >= 0 && options.opacity <= 1)) return bad("overlay: opacity must be in [0, 1]");
+    std::vector<Edge> edges, constrained;
+    st = collect_overlay_edges(mesh, edges, constrained);
+    if (!st) return st;
+    st = photo_as_rgb(photo, out);
+    if (!st) return st;
+    // The constrained edges last, over the others.
     const double hw = 0.5 * options.line_width_px;
     std::vector<PixelArea> areas;
     for (const Edge& e : edges)
