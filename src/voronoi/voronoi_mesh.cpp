@@ -236,20 +236,11 @@ Status check_centres(const std::vector<Vec2>& centres, std::int32_t width, std::
     return Status::success();
 }
 
-}  // namespace
-
-Status voronoi_mesh(const std::vector<Vec2>& centres, std::int32_t width, std::int32_t height,
-                    const VoronoiOptions& options, PolygonMesh& mesh, std::size_t& merged_vertices) {
-    mesh = PolygonMesh{};
-    merged_vertices = 0;
-    Status st = check_centres(centres, width, height);
-    if (!st) return st;
-    if (!(options.vertex_merge_tolerance_px >= 0.0))
-        return Status::error(StatusCode::invalid_argument, "vertex_merge_tolerance_px must be >= 0");
-    const Rectangle rect{static_cast<double>(width), static_cast<double>(height)};
-
-    // Ghosts at 4 (W + H) from the centre: more than the diagonal plus half of it away from every
-    // point of the rectangle, while some centre is within the diagonal of it.
+// The Delaunay triangulation of the centres and four ghosts at 4 (W + H) from the rectangle's
+// centre: more than the diagonal plus half of it away from every point of the rectangle, while
+// some centre is within the diagonal of it. Vertex kGhosts + k is centre k.
+Status delaunay_of_centres(const std::vector<Vec2>& centres, const Rectangle& rect, const VoronoiOptions& options,
+                           TriMesh& tri) {
     Pslg sites;
     const Vec2 mid{0.5 * rect.w, 0.5 * rect.h};
     const double far = 4.0 * (rect.w + rect.h);
@@ -258,31 +249,31 @@ Status voronoi_mesh(const std::vector<Vec2>& centres, std::int32_t width, std::i
     TriangulateOptions topt;
     topt.use_holes = false;
     topt.limits = options.limits;
-    TriMesh tri;
     TriangulateReport trep;
-    st = triangulate(sites, topt, tri, trep);
+    const Status st = triangulate(sites, topt, tri, trep);
     if (!st) return Status::error(st.code, "Delaunay triangulation of the centres: " + st.message);
     for (std::uint32_t i = 0; i < sites.vertices.size(); ++i) {
         if (trep.vertex_map[i] != i)
             return Status::error(StatusCode::invalid_argument,
                                  "centre " + std::to_string(i - kGhosts) + " equals an earlier centre");
     }
+    return Status::success();
+}
 
-    std::vector<std::uint32_t> root;
-    std::vector<Vec2> position;
-    voronoi_vertices(tri, rect, options.vertex_merge_tolerance_px, root, position, merged_vertices);
-
+// Each centre's cell: the Voronoi vertices around it (from the Delaunay fan of the first
+// triangle holding it), clipped to the rectangle, as a face of `mesh`.
+Status clip_cells(std::size_t centre_count, const TriMesh& tri, const Rectangle& rect,
+                  const std::vector<std::uint32_t>& root, const std::vector<Vec2>& position, PolygonMesh& mesh) {
     std::vector<std::uint32_t> first_triangle(tri.vertices.size(), kNoIndex);
     for (std::uint32_t t = 0; t < tri.triangles.size(); ++t) {
         for (std::uint32_t v : tri.triangles[t]) {
             if (first_triangle[v] == kNoIndex) first_triangle[v] = t;
         }
     }
-
     std::map<std::pair<double, double>, std::uint32_t> ids;
     std::vector<std::uint32_t> cell, face;
-    mesh.faces.reserve(centres.size());
-    for (std::uint32_t k = 0; k < centres.size(); ++k) {
+    mesh.faces.reserve(centre_count);
+    for (std::uint32_t k = 0; k < centre_count; ++k) {
         const std::uint32_t v = k + kGhosts;
         if (first_triangle[v] == kNoIndex || !cell_of(tri, v, first_triangle[v], root, cell) || cell.size() < 3)
             return Status::error(StatusCode::internal_error,
@@ -299,6 +290,26 @@ Status voronoi_mesh(const std::vector<Vec2>& centres, std::int32_t width, std::i
         mesh.faces.push_back(face);
     }
     return Status::success();
+}
+
+}  // namespace
+
+Status voronoi_mesh(const std::vector<Vec2>& centres, std::int32_t width, std::int32_t height,
+                    const VoronoiOptions& options, PolygonMesh& mesh, std::size_t& merged_vertices) {
+    mesh = PolygonMesh{};
+    merged_vertices = 0;
+    Status st = check_centres(centres, width, height);
+    if (!st) return st;
+    if (!(options.vertex_merge_tolerance_px >= 0.0))
+        return Status::error(StatusCode::invalid_argument, "vertex_merge_tolerance_px must be >= 0");
+    const Rectangle rect{static_cast<double>(width), static_cast<double>(height)};
+    TriMesh tri;
+    st = delaunay_of_centres(centres, rect, options, tri);
+    if (!st) return st;
+    std::vector<std::uint32_t> root;
+    std::vector<Vec2> position;
+    voronoi_vertices(tri, rect, options.vertex_merge_tolerance_px, root, position, merged_vertices);
+    return clip_cells(centres.size(), tri, rect, root, position, mesh);
 }
 
 }  // namespace ccm
