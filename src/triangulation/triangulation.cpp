@@ -330,17 +330,12 @@ Status check_triangulate_input(const Pslg& pslg, const TriangulateOptions& optio
     return Status::success();
 }
 
-// The steps of triangulate; may leave `mesh` half-built when a step fails (triangulate clears it).
-Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, TriMesh& mesh,
-                           TriangulateReport& report) {
-    mesh = TriMesh{};
-    report = TriangulateReport{};
+// Step 1: merges exactly equal vertices into the builder's points; distinct vertices keep the
+// order of their first occurrence. Fills report.vertex_map and `input_index` (the input vertex
+// of each mesh vertex).
+void merge_duplicate_vertices(const Pslg& pslg, Builder& builder, std::vector<std::uint32_t>& input_index,
+                              TriangulateReport& report) {
     const std::size_t n = pslg.vertices.size();
-    report.input_vertices = n;
-    const Status checked = check_triangulate_input(pslg, options);
-    if (!checked) return checked;
-
-    // 1. Merge duplicates; distinct vertices keep the order of their first occurrence.
     std::vector<std::uint32_t> order(n);
     for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
     std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
@@ -355,30 +350,27 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
         representative[i] = (r > 0 && pslg.vertices[order[r - 1]] == pslg.vertices[i]) ? representative[order[r - 1]] : i;
     }
     report.vertex_map.assign(n, kNoIndex);
-    Builder builder;
     Work& w = builder.w;
-    builder.report = &report;
-    builder.max_crossings = options.max_crossing_vertices;
     w.points.reserve(n + n / 8 + 16);  // room for crossing vertices
-    mesh.input_index.reserve(n + n / 8 + 16);
+    input_index.reserve(n + n / 8 + 16);
     for (std::size_t i = 0; i < n; ++i) {
         if (representative[i] == i) {
             report.vertex_map[i] = static_cast<std::uint32_t>(w.points.size());
             w.points.push_back(pslg.vertices[i]);
-            mesh.input_index.push_back(static_cast<std::uint32_t>(i));
+            input_index.push_back(static_cast<std::uint32_t>(i));
         } else {
             report.vertex_map[i] = report.vertex_map[representative[i]];
             ++report.merged_duplicate_vertices;
         }
     }
-    const std::size_t m = w.points.size();
-    if (m < 3) return Status::error(StatusCode::invalid_argument, "triangulate: fewer than 3 distinct vertices");
-    builder.kind.assign(m, VertexKind::input);
-    w.vertex_triangle.assign(m, kNoIndex);
+}
 
-    // 2. Hilbert order for insertion (index tie-break keeps it a total order).
-    double min_x = w.points[0].x, max_x = min_x, min_y = w.points[0].y, max_y = min_y;
-    for (const Vec2& p : w.points) {
+// Step 2a: the points in Hilbert-curve order (index tie-break keeps it a total order), as
+// (curve position, point) pairs. Also sets the builder's crossing snap distance from the extent.
+std::vector<std::pair<std::uint64_t, std::uint32_t>> hilbert_order(Builder& builder, const TriangulateOptions& options) {
+    const std::vector<Vec2>& points = builder.w.points;
+    double min_x = points[0].x, max_x = min_x, min_y = points[0].y, max_y = min_y;
+    for (const Vec2& p : points) {
         min_x = std::min(min_x, p.x);
         max_x = std::max(max_x, p.x);
         min_y = std::min(min_y, p.y);
@@ -387,19 +379,25 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
     const double span = std::max(max_x - min_x, max_y - min_y);
     builder.snap_distance = options.crossing_snap_fraction_of_extent * span;
     const double scale = span > 0 && std::isfinite(span) ? 65535.0 / span : 0.0;
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(m);
-    for (std::size_t i = 0; i < m; ++i) {
-        const double fx = (w.points[i].x - min_x) * scale, fy = (w.points[i].y - min_y) * scale;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const double fx = (points[i].x - min_x) * scale, fy = (points[i].y - min_y) * scale;
         const auto qx = static_cast<std::uint32_t>(std::min(65535.0, std::max(0.0, fx)));
         const auto qy = static_cast<std::uint32_t>(std::min(65535.0, std::max(0.0, fy)));
         keyed[i] = {hilbert_index(qx, qy), static_cast<std::uint32_t>(i)};
     }
     std::sort(keyed.begin(), keyed.end());
+    return keyed;
+}
 
-    // The first triangle: the first two points and the first point not collinear with them.
+// Step 2b: the first triangle (the first two points in curve order and the first point not
+// collinear with them, counter-clockwise) with its three ghost triangles. Sets `third` to the
+// curve rank of its third corner.
+Status make_first_triangle(const std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed, Work& w, std::size_t& third) {
+    const std::size_t m = keyed.size();
     const std::uint32_t p0 = keyed[0].second;
     std::uint32_t p1 = keyed[1].second;
-    std::size_t third = 2;
+    third = 2;
     while (third < m && orient2d(w.points[p0], w.points[p1], w.points[keyed[third].second]) == 0) ++third;
     if (third == m) return Status::error(StatusCode::invalid_argument, "triangulate: all vertices are collinear");
     std::uint32_t p2 = keyed[third].second;
@@ -419,7 +417,18 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
     for (std::uint32_t t = 0; t < 4; ++t) w.touch(t);
     w.vertex_triangle[p0] = w.vertex_triangle[p1] = w.vertex_triangle[p2] = 0;
     w.last = 0;
-    for (std::size_t r = 1; r < m; ++r) {
+    return Status::success();
+}
+
+// Step 2: the Delaunay triangulation of the merged points, inserted in Hilbert-curve order.
+Status insert_points_in_curve_order(Builder& builder, const TriangulateOptions& options) {
+    Work& w = builder.w;
+    const auto keyed = hilbert_order(builder, options);
+    std::size_t third = 0;
+    const Status first = make_first_triangle(keyed, w, third);
+    if (!first) return first;
+    const std::uint32_t p1 = w.tri[0][1], p2 = w.tri[0][2];  // the first triangle's other corners
+    for (std::size_t r = 1; r < keyed.size(); ++r) {
         if (r == third) continue;
         const std::uint32_t v = keyed[r].second;
         if (v == p1 || v == p2) continue;
@@ -428,8 +437,12 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
         if (!st) return st;
         if (used != v) return Status::error(StatusCode::internal_error, "triangulate: duplicate vertex after merging");
     }
+    return Status::success();
+}
 
-    // 3. Segments: map to mesh vertices, drop zero-length ones, drop repeats.
+// Step 3: the segments mapped to mesh vertices, zero-length ones and repeats dropped, then
+// inserted one by one (with the pieces their splits leave pending).
+Status insert_segments(const Pslg& pslg, Builder& builder, TriangulateReport& report) {
     std::vector<std::array<std::uint32_t, 2>> segments;
     segments.reserve(pslg.segments.size());
     for (const auto& s : pslg.segments) {
@@ -451,14 +464,16 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
             const auto s = builder.pending.back();
             builder.pending.pop_back();
             const Status st = builder.insert_segment(s[0], s[1], s[2], s[3]);
-            if (!st) {
-                mesh = TriMesh{};
-                return st;
-            }
+            if (!st) return st;
         }
     }
+    return Status::success();
+}
 
-    // 4. Domain.
+// Step 4: marks the triangles outside the domain (1): the ghosts, with options.domain ==
+// enclosed_by_segments everything reached from them without crossing a segment, and with
+// options.use_holes everything reached from each hole's seed point.
+std::vector<std::uint8_t> mark_outside_triangles(const Pslg& pslg, const TriangulateOptions& options, Work& w) {
     const std::size_t total = w.tri.size();
     std::vector<std::uint8_t> outside(total, 0);
     std::vector<std::uint32_t> stack;
@@ -490,6 +505,15 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
             eat();
         }
     }
+    return outside;
+}
+
+// Step 4 (end): the mesh of the triangles inside the domain, renumbered in order; every edge without
+// a neighbour is constrained. Moves the builder's points and kinds into `mesh`.
+Status assemble_mesh(const std::vector<std::uint8_t>& outside, Builder& builder, std::vector<std::uint32_t>& input_index,
+                     TriMesh& mesh, TriangulateReport& report) {
+    Work& w = builder.w;
+    const std::size_t total = w.tri.size();
     std::vector<std::uint32_t> new_index(total, kNoIndex);
     std::uint32_t kept = 0;
     for (std::uint32_t t = 0; t < total; ++t) {
@@ -500,15 +524,17 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
         new_index[t] = kept++;
     }
     if (kept == 0) return Status::error(StatusCode::invalid_argument, "triangulate: the holes and the exterior remove every triangle");
-    mesh.vertices = std::move(w.points);
-    mesh.kind = std::move(builder.kind);
-    mesh.input_index.resize(mesh.vertices.size(), kNoIndex);
-    mesh.triangles.reserve(kept);
-    mesh.neighbours.reserve(kept);
-    mesh.constrained.reserve(kept);
+    TriMesh result;
+    result.vertices = std::move(w.points);
+    result.kind = std::move(builder.kind);
+    result.input_index = std::move(input_index);
+    result.input_index.resize(result.vertices.size(), kNoIndex);  // crossing vertices have no input vertex
+    result.triangles.reserve(kept);
+    result.neighbours.reserve(kept);
+    result.constrained.reserve(kept);
     for (std::uint32_t t = 0; t < total; ++t) {
         if (new_index[t] == kNoIndex) continue;
-        mesh.triangles.push_back(w.tri[t]);
+        result.triangles.push_back(w.tri[t]);
         std::array<std::uint32_t, 3> nb;
         std::array<bool, 3> cn;
         for (int k = 0; k < 3; ++k) {
@@ -516,18 +542,38 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
             nb[k] = s == kNoIndex ? kNoIndex : new_index[s];
             cn[k] = w.con[t][k] || nb[k] == kNoIndex;
         }
-        mesh.neighbours.push_back(nb);
-        mesh.constrained.push_back(cn);
+        result.neighbours.push_back(nb);
+        result.constrained.push_back(cn);
     }
+    mesh = std::move(result);
     return Status::success();
 }
 
 }  // namespace
 
+// The steps of the file header's list. The mesh is built in the builder and moved into `mesh`
+// only by the last step, so `mesh` stays empty when any step fails (triangulation.hpp).
 Status triangulate(const Pslg& pslg, const TriangulateOptions& options, TriMesh& mesh, TriangulateReport& report) {
-    const Status st = build_triangulation(pslg, options, mesh, report);
-    if (!st) mesh = TriMesh{};  // triangulation.hpp: on error `mesh` is cleared, whichever step failed
-    return st;
+    mesh = TriMesh{};
+    report = TriangulateReport{};
+    report.input_vertices = pslg.vertices.size();
+    const Status checked = check_triangulate_input(pslg, options);
+    if (!checked) return checked;
+    Builder builder;
+    builder.report = &report;
+    builder.max_crossings = options.max_crossing_vertices;
+    std::vector<std::uint32_t> input_index;
+    merge_duplicate_vertices(pslg, builder, input_index, report);
+    const std::size_t m = builder.w.points.size();
+    if (m < 3) return Status::error(StatusCode::invalid_argument, "triangulate: fewer than 3 distinct vertices");
+    builder.kind.assign(m, VertexKind::input);
+    builder.w.vertex_triangle.assign(m, kNoIndex);
+    const Status delaunay = insert_points_in_curve_order(builder, options);
+    if (!delaunay) return delaunay;
+    const Status segments = insert_segments(pslg, builder, report);
+    if (!segments) return segments;
+    const std::vector<std::uint8_t> outside = mark_outside_triangles(pslg, options, builder.w);
+    return assemble_mesh(outside, builder, input_index, mesh, report);
 }
 
 }  // namespace ccm
