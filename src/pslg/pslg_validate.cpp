@@ -135,6 +135,180 @@ void segment_distances(const Pslg& g, int width, int height, const PslgOptions& 
 
 using namespace pslg_detail;
 
+namespace {
+
+// Vertices: inside the image, pairwise distinct.
+void check_pslg_vertices(const Pslg& g, double W, double H, PslgReport& rep) {
+    const std::size_t nv = g.vertices.size();
+    for (std::size_t i = 0; i < nv; ++i) {
+        const Vec2 p = g.vertices[i];
+        if (!(p.x >= 0.0 && p.x <= W && p.y >= 0.0 && p.y <= H)) {
+            ++rep.outside_vertices;
+            note(rep, "vertex " + std::to_string(i) + " " + pt(p) + " is outside the image");
+        }
+    }
+    std::vector<std::uint32_t> order(nv);
+    for (std::size_t i = 0; i < nv; ++i) order[i] = static_cast<std::uint32_t>(i);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        const Vec2 p = g.vertices[a], q = g.vertices[b];
+        if (p.x != q.x) return p.x < q.x;
+        if (p.y != q.y) return p.y < q.y;
+        return a < b;
+    });
+    for (std::size_t i = 1; i < nv; ++i)
+        if (g.vertices[order[i]] == g.vertices[order[i - 1]]) {
+            ++rep.duplicate_vertices;
+            note(rep, "vertices " + std::to_string(order[i - 1]) + " and " + std::to_string(order[i]) + " coincide at " +
+                          pt(g.vertices[order[i]]));
+        }
+}
+
+// Edges: valid indices, positive length, no duplicates. Returns each vertex's incident edges
+// (the good ones) and counts the vertices without any.
+std::vector<std::vector<std::uint32_t>> check_pslg_edges(const Pslg& g, PslgReport& rep) {
+    const std::size_t nv = g.vertices.size();
+    std::vector<std::vector<std::uint32_t>> inc(nv);
+    std::vector<std::array<std::uint32_t, 2>> keys;
+    for (std::size_t i = 0; i < g.segments.size(); ++i) {
+        const auto s = g.segments[i];
+        if (s[0] >= nv || s[1] >= nv || s[0] == s[1] || g.vertices[s[0]] == g.vertices[s[1]]) {
+            ++rep.bad_edges;
+            note(rep, "edge " + std::to_string(i) + " has a bad index or zero length");
+            continue;
+        }
+        keys.push_back({std::min(s[0], s[1]), std::max(s[0], s[1])});
+        inc[s[0]].push_back(static_cast<std::uint32_t>(i));
+        inc[s[1]].push_back(static_cast<std::uint32_t>(i));
+    }
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t i = 1; i < keys.size(); ++i)
+        if (keys[i] == keys[i - 1]) {
+            ++rep.bad_edges;
+            note(rep, "edge " + std::to_string(keys[i][0]) + "-" + std::to_string(keys[i][1]) + " is duplicated");
+        }
+    for (std::size_t i = 0; i < nv; ++i)
+        if (inc[i].empty()) ++rep.isolated_vertices;
+    return inc;
+}
+
+// Planarity of edges i and j: two edges may only share an endpoint, and then not overlap.
+void check_pslg_edge_pair(const Pslg& g, std::size_t i, std::uint32_t j, PslgReport& rep) {
+    const auto si = g.segments[i];
+    const auto sj = g.segments[j];
+    const Vec2 a = g.vertices[si[0]], b = g.vertices[si[1]];
+    const Vec2 c = g.vertices[sj[0]], d = g.vertices[sj[1]];
+    std::uint32_t shared = kNoIndex, oi = 0;
+    if (si[0] == sj[0] || si[0] == sj[1]) {
+        shared = si[0];
+        oi = si[1];
+    } else if (si[1] == sj[0] || si[1] == sj[1]) {
+        shared = si[1];
+        oi = si[0];
+    }
+    if (shared != kNoIndex) {
+        const std::uint32_t oj = sj[0] == shared ? sj[1] : sj[0];
+        const Vec2 s = g.vertices[shared], p = g.vertices[oi], q = g.vertices[oj];
+        if (orient2d(s, p, q) == 0.0 && dot(p - s, q - s) > 0.0) {
+            ++rep.crossing_edges;
+            note(rep, "edges " + std::to_string(i) + " and " + std::to_string(j) + " overlap");
+        }
+        return;
+    }
+    if (!segments_meet(a, b, c, d)) return;
+    // A vertex inside the other edge, or a crossing.
+    const bool on = (orient2d(a, b, c) == 0.0 || orient2d(a, b, d) == 0.0 || orient2d(c, d, a) == 0.0 ||
+                     orient2d(c, d, b) == 0.0);
+    if (on) {
+        ++rep.vertices_on_edges;
+    } else {
+        ++rep.crossing_edges;
+    }
+    note(rep, std::string(on ? "a vertex of edge " : "edge ") + std::to_string(i) +
+                  (on ? " touches edge " : " crosses edge ") + std::to_string(j) + " near " + pt(a));
+}
+
+// Planarity: every pair of edges near each other, then the isolated vertices inside edges.
+void check_pslg_planarity(const Pslg& g, Grid& grid, const std::vector<std::vector<std::uint32_t>>& inc,
+                          PslgReport& rep) {
+    std::vector<std::uint32_t> near;
+    for (std::size_t i = 0; i < g.segments.size(); ++i) {
+        grid.query_segment(g.vertices[g.segments[i][0]], g.vertices[g.segments[i][1]], 1e-6, near);
+        for (std::uint32_t j : near)
+            if (j > i) check_pslg_edge_pair(g, i, j, rep);
+    }
+    for (std::size_t v = 0; v < g.vertices.size(); ++v) {
+        if (!inc[v].empty()) continue;
+        grid.query_point(g.vertices[v], 1e-6, near);
+        for (std::uint32_t j : near) {
+            const Vec2 c = g.vertices[g.segments[j][0]], d = g.vertices[g.segments[j][1]];
+            if (segments_meet(c, d, g.vertices[v], g.vertices[v])) {
+                ++rep.vertices_on_edges;
+                note(rep, "isolated vertex " + std::to_string(v) + " lies on edge " + std::to_string(j));
+            }
+        }
+    }
+}
+
+// Angles: every angle between consecutive edges around a vertex is at least phi.
+void check_pslg_angles(const Pslg& g, const std::vector<std::vector<std::uint32_t>>& inc, const PslgOptions& options,
+                       PslgReport& rep) {
+    const double phi = options.min_graph_angle_deg * kPi / 180.0;
+    std::vector<double> dirs;
+    for (std::size_t v = 0; v < g.vertices.size(); ++v) {
+        if (inc[v].size() < 2) continue;
+        dirs.clear();
+        for (std::uint32_t e : inc[v]) {
+            const std::uint32_t o = g.segments[e][0] == v ? g.segments[e][1] : g.segments[e][0];
+            const Vec2 d = g.vertices[o] - g.vertices[v];
+            dirs.push_back(std::atan2(d.y, d.x));
+        }
+        std::sort(dirs.begin(), dirs.end());
+        for (std::size_t k = 0; k < dirs.size(); ++k) {
+            const double gap = k + 1 < dirs.size() ? dirs[k + 1] - dirs[k] : dirs[0] + 2.0 * kPi - dirs[k];
+            rep.min_angle_deg = std::min(rep.min_angle_deg, gap * 180.0 / kPi);
+            if (gap < phi - kAngleTolRad) {
+                ++rep.small_angles;
+                note(rep, "angle of " + std::to_string(gap * 180.0 / kPi) + " deg at vertex " + std::to_string(v) + " " +
+                              pt(g.vertices[v]));
+            }
+        }
+    }
+}
+
+// Border: each side is the chain of edges through the vertices on it, corners included.
+void check_pslg_border(const Pslg& g, double W, double H, const std::vector<std::vector<std::uint32_t>>& inc,
+                       PslgReport& rep) {
+    for (int side = 0; side < 4; ++side) {
+        std::vector<std::pair<double, std::uint32_t>> on;
+        for (std::size_t v = 0; v < g.vertices.size(); ++v) {
+            const Vec2 p = g.vertices[v];
+            const bool is_on = side == 0 ? p.y == 0.0 : side == 1 ? p.x == W : side == 2 ? p.y == H : p.x == 0.0;
+            if (is_on) on.push_back({side % 2 == 0 ? p.x : p.y, static_cast<std::uint32_t>(v)});
+        }
+        std::sort(on.begin(), on.end());
+        const double extent = side % 2 == 0 ? W : H;
+        if (on.size() < 2 || on.front().first != 0.0 || on.back().first != extent) {
+            ++rep.border_gaps;
+            note(rep, "border side " + std::to_string(side) + " lacks a corner");
+            continue;
+        }
+        for (std::size_t k = 1; k < on.size(); ++k) {
+            const std::uint32_t a = on[k - 1].second, b = on[k].second;
+            bool found = false;
+            for (std::uint32_t e : inc[a])
+                if ((g.segments[e][0] == a ? g.segments[e][1] : g.segments[e][0]) == b) found = true;
+            if (!found) {
+                ++rep.border_gaps;
+                note(rep, "no border edge between vertices " + std::to_string(a) + " and " + std::to_string(b));
+            }
+        }
+    }
+}
+
+}  // namespace
+
+// The checks of the file header, in its order; the geometric ones only when every edge is
+// well formed (they index the vertices through the edges).
 PslgReport validate_pslg_corner_frame(const Pslg& g, int width, int height, const PslgOptions& options,
                                       const std::vector<SegmentEnds>& segments) {
     PslgReport rep;
@@ -146,173 +320,22 @@ PslgReport validate_pslg_corner_frame(const Pslg& g, int width, int height, cons
     }
     const double W = width;
     const double H = height;
-    const std::size_t nv = g.vertices.size();
-
-    // Vertices: finite, inside, distinct.
-    for (std::size_t i = 0; i < nv; ++i) {
-        const Vec2 p = g.vertices[i];
-        if (!(p.x >= 0.0 && p.x <= W && p.y >= 0.0 && p.y <= H)) {
-            ++rep.outside_vertices;
-            note(rep, "vertex " + std::to_string(i) + " " + pt(p) + " is outside the image");
-        }
-    }
-    {
-        std::vector<std::uint32_t> order(nv);
-        for (std::size_t i = 0; i < nv; ++i) order[i] = static_cast<std::uint32_t>(i);
-        std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-            const Vec2 p = g.vertices[a], q = g.vertices[b];
-            if (p.x != q.x) return p.x < q.x;
-            if (p.y != q.y) return p.y < q.y;
-            return a < b;
-        });
-        for (std::size_t i = 1; i < nv; ++i)
-            if (g.vertices[order[i]] == g.vertices[order[i - 1]]) {
-                ++rep.duplicate_vertices;
-                note(rep, "vertices " + std::to_string(order[i - 1]) + " and " + std::to_string(order[i]) +
-                              " coincide at " + pt(g.vertices[order[i]]));
-            }
-    }
-
-    // Edges: valid indices, positive length, no duplicates.
-    std::vector<bool> good(g.segments.size(), true);
-    std::vector<std::vector<std::uint32_t>> inc(nv);
-    {
-        std::vector<std::array<std::uint32_t, 2>> keys;
-        for (std::size_t i = 0; i < g.segments.size(); ++i) {
-            const auto s = g.segments[i];
-            if (s[0] >= nv || s[1] >= nv || s[0] == s[1] || g.vertices[s[0]] == g.vertices[s[1]]) {
-                ++rep.bad_edges;
-                good[i] = false;
-                note(rep, "edge " + std::to_string(i) + " has a bad index or zero length");
-                continue;
-            }
-            keys.push_back({std::min(s[0], s[1]), std::max(s[0], s[1])});
-            inc[s[0]].push_back(static_cast<std::uint32_t>(i));
-            inc[s[1]].push_back(static_cast<std::uint32_t>(i));
-        }
-        std::sort(keys.begin(), keys.end());
-        for (std::size_t i = 1; i < keys.size(); ++i)
-            if (keys[i] == keys[i - 1]) {
-                ++rep.bad_edges;
-                note(rep, "edge " + std::to_string(keys[i][0]) + "-" + std::to_string(keys[i][1]) + " is duplicated");
-            }
-    }
-    for (std::size_t i = 0; i < nv; ++i)
-        if (inc[i].empty()) ++rep.isolated_vertices;
-
-    if (rep.bad_edges == 0) {
-        Grid grid;
-        fill_grid(grid, g, W, H);
-        std::vector<std::uint32_t> near;
-        // Planarity: two edges may only share an endpoint, and then not overlap.
-        for (std::size_t i = 0; i < g.segments.size(); ++i) {
-            const auto si = g.segments[i];
-            const Vec2 a = g.vertices[si[0]], b = g.vertices[si[1]];
-            grid.query_segment(a, b, 1e-6, near);
-            for (std::uint32_t j : near) {
-                if (j <= i) continue;
-                const auto sj = g.segments[j];
-                const Vec2 c = g.vertices[sj[0]], d = g.vertices[sj[1]];
-                std::uint32_t shared = kNoIndex, oi = 0, oj = 0;
-                if (si[0] == sj[0] || si[0] == sj[1]) {
-                    shared = si[0];
-                    oi = si[1];
-                } else if (si[1] == sj[0] || si[1] == sj[1]) {
-                    shared = si[1];
-                    oi = si[0];
-                }
-                if (shared != kNoIndex) {
-                    oj = sj[0] == shared ? sj[1] : sj[0];
-                    const Vec2 s = g.vertices[shared], p = g.vertices[oi], q = g.vertices[oj];
-                    if (orient2d(s, p, q) == 0.0 && dot(p - s, q - s) > 0.0) {
-                        ++rep.crossing_edges;
-                        note(rep, "edges " + std::to_string(i) + " and " + std::to_string(j) + " overlap");
-                    }
-                    continue;
-                }
-                if (segments_meet(a, b, c, d)) {
-                    // A vertex inside the other edge, or a crossing.
-                    const bool on = (orient2d(a, b, c) == 0.0 || orient2d(a, b, d) == 0.0 ||
-                                     orient2d(c, d, a) == 0.0 || orient2d(c, d, b) == 0.0);
-                    if (on) {
-                        ++rep.vertices_on_edges;
-                    } else {
-                        ++rep.crossing_edges;
-                    }
-                    note(rep, std::string(on ? "a vertex of edge " : "edge ") + std::to_string(i) +
-                                  (on ? " touches edge " : " crosses edge ") + std::to_string(j) + " near " + pt(a));
-                }
-            }
-        }
-        // Isolated vertices inside edges.
-        for (std::size_t v = 0; v < nv; ++v) {
-            if (!inc[v].empty()) continue;
-            grid.query_point(g.vertices[v], 1e-6, near);
-            for (std::uint32_t j : near) {
-                const Vec2 c = g.vertices[g.segments[j][0]], d = g.vertices[g.segments[j][1]];
-                if (segments_meet(c, d, g.vertices[v], g.vertices[v])) {
-                    ++rep.vertices_on_edges;
-                    note(rep, "isolated vertex " + std::to_string(v) + " lies on edge " + std::to_string(j));
-                }
-            }
-        }
-        // Angles.
-        const double phi = options.min_graph_angle_deg * kPi / 180.0;
-        std::vector<double> dirs;
-        for (std::size_t v = 0; v < nv; ++v) {
-            if (inc[v].size() < 2) continue;
-            dirs.clear();
-            for (std::uint32_t e : inc[v]) {
-                const std::uint32_t o = g.segments[e][0] == v ? g.segments[e][1] : g.segments[e][0];
-                const Vec2 d = g.vertices[o] - g.vertices[v];
-                dirs.push_back(std::atan2(d.y, d.x));
-            }
-            std::sort(dirs.begin(), dirs.end());
-            for (std::size_t k = 0; k < dirs.size(); ++k) {
-                const double gap = k + 1 < dirs.size() ? dirs[k + 1] - dirs[k] : dirs[0] + 2.0 * kPi - dirs[k];
-                rep.min_angle_deg = std::min(rep.min_angle_deg, gap * 180.0 / kPi);
-                if (gap < phi - kAngleTolRad) {
-                    ++rep.small_angles;
-                    note(rep, "angle of " + std::to_string(gap * 180.0 / kPi) + " deg at vertex " + std::to_string(v) +
-                                  " " + pt(g.vertices[v]));
-                }
-            }
-        }
-        // Border: each side is the chain of edges through the vertices on it, corners included.
-        for (int side = 0; side < 4; ++side) {
-            std::vector<std::pair<double, std::uint32_t>> on;
-            for (std::size_t v = 0; v < nv; ++v) {
-                const Vec2 p = g.vertices[v];
-                const bool is_on = side == 0 ? p.y == 0.0 : side == 1 ? p.x == W : side == 2 ? p.y == H : p.x == 0.0;
-                if (is_on) on.push_back({side % 2 == 0 ? p.x : p.y, static_cast<std::uint32_t>(v)});
-            }
-            std::sort(on.begin(), on.end());
-            const double extent = side % 2 == 0 ? W : H;
-            if (on.size() < 2 || on.front().first != 0.0 || on.back().first != extent) {
-                ++rep.border_gaps;
-                note(rep, "border side " + std::to_string(side) + " lacks a corner");
-                continue;
-            }
-            for (std::size_t k = 1; k < on.size(); ++k) {
-                const std::uint32_t a = on[k - 1].second, b = on[k].second;
-                bool found = false;
-                for (std::uint32_t e : inc[a])
-                    if ((g.segments[e][0] == a ? g.segments[e][1] : g.segments[e][0]) == b) found = true;
-                if (!found) {
-                    ++rep.border_gaps;
-                    note(rep, "no border edge between vertices " + std::to_string(a) + " and " + std::to_string(b));
-                }
-            }
-        }
-        // Coverage.
-        std::vector<std::size_t> missed;
-        cover_segments(g, grid, width, height, options, segments, options.report_distances,
-                       rep.max_distance_px, missed, rep.worst_distance_px);
-        rep.uncovered_segments += missed.size();
-        for (std::size_t i : missed)
-            note(rep, "segment " + std::to_string(i) + " has a point " +
-                          std::to_string(rep.max_distance_px[i]) + " px from the graph");
-    }
+    check_pslg_vertices(g, W, H, rep);
+    const std::vector<std::vector<std::uint32_t>> inc = check_pslg_edges(g, rep);
+    if (rep.bad_edges != 0) return rep;
+    Grid grid;
+    fill_grid(grid, g, W, H);
+    check_pslg_planarity(g, grid, inc, rep);
+    check_pslg_angles(g, inc, options, rep);
+    check_pslg_border(g, W, H, inc, rep);
+    // Coverage: every input segment within epsilon of the graph.
+    std::vector<std::size_t> missed;
+    cover_segments(g, grid, width, height, options, segments, options.report_distances, rep.max_distance_px, missed,
+                   rep.worst_distance_px);
+    rep.uncovered_segments += missed.size();
+    for (std::size_t i : missed)
+        note(rep, "segment " + std::to_string(i) + " has a point " + std::to_string(rep.max_distance_px[i]) +
+                      " px from the graph");
     return rep;
 }
 
