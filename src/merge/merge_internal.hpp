@@ -136,6 +136,38 @@ private:
     /// convex and its angles kept. Journaled. Returns false and changes nothing otherwise.
     /// Without `perturb_pass` only the rounding-sized nudge of a vertex on a graph edge is tried.
     bool try_move(std::uint32_t w, std::uint32_t in, std::uint32_t out, bool perturb_pass);
+    /// A tentative move of w: the chord a-b of its reflex corner, how w may move (free, sliding
+    /// along an axis-parallel graph line, or nudged by rounding-sized steps) and how far.
+    struct MovePlan {
+        std::uint32_t a = 0, b = 0;
+        Vec2 pa, pb, pw, d;  // d = pb - pa
+        double len2 = 0.0;
+        double eps = 0.0;
+        bool nudge = false;
+        Vec2 slide{0.0, 0.0};  // the sliding direction when ncons == 2
+        int ncons = 0;         // constrained edges at w
+    };
+    struct MoveCandidate {
+        double dist;
+        std::uint32_t order;  // tie-break: the order of generation
+        Vec2 p;
+    };
+    struct MoveCandidates {
+        static constexpr std::uint32_t kMax = 64;
+        MoveCandidate at[kMax];
+        std::uint32_t count = 0;
+    };
+    /// w's mobility for the corner between in-edge `in` and out-edge `out`; fills ring_move_
+    /// with w's out-edges. False when w may not move.
+    bool plan_move(std::uint32_t w, std::uint32_t in, std::uint32_t out, bool perturb_pass, MovePlan& plan);
+    /// The nudge's positions: rounding-sized steps off the chord, to its convex side.
+    void nudge_candidates(const MovePlan& plan, MoveCandidates& cands) const;
+    /// The positions of a free or sliding move: onto the chord or onto the lines to w's other
+    /// neighbours (ring_move_), each a little beyond; at most plan.eps away.
+    void move_candidates(const MovePlan& plan, MoveCandidates& cands) const;
+    /// Sorts the candidates nearest first and moves w (journaled) to the first one with the
+    /// corner strictly convex and every face around w accepted by faces_ok_around.
+    bool accept_first_move(std::uint32_t w, const MovePlan& plan, MoveCandidates& cands);
     /// Checks every face around w with w at its current position against `old_w` (its position
     /// before a tentative move): corners at w and its neighbours strictly convex, angles kept,
     /// and each face convex as a whole except the one holding `merged_edge` (the merge in
@@ -150,6 +182,26 @@ private:
     bool try_merge(std::uint32_t h, bool perturb_pass);
     /// Replaces the three faces around free degree-3 vertex w by one or two convex faces.
     bool try_split_star(std::uint32_t w);
+    /// How try_split_star re-partitions P: P's reflex corners (at most 3), and whether P splits
+    /// by the chord P[i]-P[j] (i < j) or is convex itself.
+    struct StarSplit {
+        std::size_t reflex[3] = {0, 0, 0};
+        int reflex_count = 0;
+        bool chord = false;
+        std::size_t i = 0, j = 0;
+    };
+    /// The ring of w's three out-edges (ring_move_, closed and unconstrained), the boundary
+    /// half-edges B of the union P of its faces (scratch_out_) and P's vertices (scratch_a_);
+    /// false when there is no such ring or P repeats a vertex.
+    bool collect_star_boundary(std::uint32_t w);
+    /// P convex, or the best chord with both parts convex and the angle bound kept; false if none.
+    bool plan_star_split(const std::vector<std::uint32_t>& P, StarSplit& plan);
+    /// The chord resolving every reflex corner of P whose four new corners are strictly convex
+    /// and keep the bound, with the largest smallest new angle; false if none.
+    bool find_star_chord(const std::vector<std::uint32_t>& P, StarSplit& plan) const;
+    /// The surgery: the spokes and w die, B's half-edges link into P (or its two parts).
+    void split_star(std::uint32_t w, const std::vector<std::uint32_t>& ring, const std::vector<std::uint32_t>& B,
+                    const std::vector<std::uint32_t>& P, const StarSplit& plan);
 
     // --- error objective state --------------------------------------------------------------
     struct CutRecord {

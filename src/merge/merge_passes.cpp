@@ -162,14 +162,30 @@ bool Merger::faces_ok_around(std::uint32_t w, Vec2 old_w, std::uint32_t merged_e
     return true;
 }
 
+// The steps: w's mobility (plan_move), the candidate positions nearest first, the first one
+// every face around w accepts.
 bool Merger::try_move(std::uint32_t w, std::uint32_t in, std::uint32_t out, bool perturb_pass) {
-    double eps = opt_.perturb_distance_px;
-    const std::uint32_t a = origin_[in];
-    const std::uint32_t b = head(out);
-    const Vec2 pa = pos_[a], pb = pos_[b], pw = pos_[w];
-    const Vec2 d = pb - pa;
-    const double len2 = dot(d, d);
-    if (!(len2 > 0)) return false;
+    MovePlan plan;
+    if (!plan_move(w, in, out, perturb_pass, plan)) return false;
+    MoveCandidates cands;
+    if (plan.nudge) {
+        nudge_candidates(plan, cands);
+    } else {
+        move_candidates(plan, cands);
+    }
+    return accept_first_move(w, plan, cands);
+}
+
+bool Merger::plan_move(std::uint32_t w, std::uint32_t in, std::uint32_t out, bool perturb_pass, MovePlan& plan) {
+    plan.eps = opt_.perturb_distance_px;
+    plan.a = origin_[in];
+    plan.b = head(out);
+    plan.pa = pos_[plan.a];
+    plan.pb = pos_[plan.b];
+    plan.pw = pos_[w];
+    plan.d = plan.pb - plan.pa;
+    plan.len2 = dot(plan.d, plan.d);
+    if (!(plan.len2 > 0)) return false;
 
     // Mobility. Free: no constrained edge at w. Sliding: exactly two constrained edges, exactly
     // collinear on an axis-parallel line (the image border, mostly), along which a move keeps
@@ -177,113 +193,115 @@ bool Merger::try_move(std::uint32_t w, std::uint32_t in, std::uint32_t out, bool
     out_edges(w, ring_move_);
     const std::vector<std::uint32_t>& ring = ring_move_;
     std::uint32_t cn[3];
-    int ncons = 0;
     for (std::uint32_t e : ring) {
         if (constrained_[e]) {
-            if (ncons < 3) cn[ncons] = head(e);
-            ++ncons;
+            if (plan.ncons < 3) cn[plan.ncons] = head(e);
+            ++plan.ncons;
         }
     }
     const std::uint32_t in_last = prev_[ring.back()];
     if (twin_[in_last] == kNoIndex) {  // open ring: the boundary in-edge is constrained too
-        if (ncons < 3) cn[ncons] = origin_[in_last];
-        ++ncons;
+        if (plan.ncons < 3) cn[plan.ncons] = origin_[in_last];
+        ++plan.ncons;
     }
     // Nudge: w lies on a graph edge, the merged face's two edges at w are graph edges, and it is
     // straight up to rounding (a Steiner point the refinement put on a segment, or a crossing,
     // is a rounded construction). Moving it across the line by a rounding-sized step
     // (at most collinear_tolerance_px) makes the corner strictly convex without moving the graph
     // edge by more than that tolerance. Allowed in every pass: it is not a perturbation.
-    bool nudge = false;
-    Vec2 slide{0.0, 0.0};
     const bool on_border = twin_[in_last] == kNoIndex;  // w may not leave the border
     if (!on_border && constrained_[in] && constrained_[out] &&
-        std::fabs(cross(d, pw - pa)) / std::sqrt(len2) <= opt_.collinear_tolerance_px) {
+        std::fabs(cross(plan.d, plan.pw - plan.pa)) / std::sqrt(plan.len2) <= opt_.collinear_tolerance_px) {
         // Also at a T-junction (a third graph edge ends at w): the split segment is straight
         // through w only up to the rounding of the intersection point.
-        nudge = true;
-        eps = opt_.collinear_tolerance_px;
+        plan.nudge = true;
+        plan.eps = opt_.collinear_tolerance_px;
     } else if (!perturb_pass) {
         return false;
-    } else if (ncons == 2) {
-        const Vec2 c0 = pos_[cn[0]], c1 = pos_[cn[1]];
+    } else if (plan.ncons == 2) {
+        const Vec2 c0 = pos_[cn[0]], c1 = pos_[cn[1]], pw = plan.pw;
         if (orient2d(c0, pw, c1) != 0) return false;
-        if (c0.x == pw.x && c1.x == pw.x) slide = {0.0, 1.0};
-        else if (c0.y == pw.y && c1.y == pw.y) slide = {1.0, 0.0};
+        if (c0.x == pw.x && c1.x == pw.x) plan.slide = {0.0, 1.0};
+        else if (c0.y == pw.y && c1.y == pw.y) plan.slide = {1.0, 0.0};
         else return false;
-    } else if (ncons != 0 || graph_vertex_[w]) {
+    } else if (plan.ncons != 0 || graph_vertex_[w]) {
         return false;
     }
+    return true;
+}
 
+void Merger::nudge_candidates(const MovePlan& plan, MoveCandidates& cands) const {
+    // Steps of 2, 8, 32, ... ulps of the coordinates, off the rounded foot point, to the right
+    // of a→b (the side where the corner is convex).
+    const Vec2 pw = plan.pw, d = plan.d;
+    const double scale = std::max({1.0, std::fabs(pw.x), std::fabs(pw.y)}) * 0x1p-52;
+    const double t = dot(pw - plan.pa, d) / plan.len2;
+    const Vec2 foot = plan.pa + t * d;
+    const Vec2 nr = (1.0 / std::sqrt(plan.len2)) * Vec2{d.y, -d.x};
+    for (int k = 1; k <= 21 && cands.count < MoveCandidates::kMax; k += 2) {
+        const Vec2 p = foot + (scale * static_cast<double>(1u << k)) * nr;
+        const Vec2 disp = p - pw;
+        const double dist = std::sqrt(dot(disp, disp));
+        if (dist <= plan.eps) cands.at[cands.count] = {dist, cands.count, p}, ++cands.count;
+    }
+}
+
+void Merger::move_candidates(const MovePlan& plan, MoveCandidates& cands) const {
     // Candidate displacements D, each tried a little beyond the chord a-b (factors below), so
-    // the corner becomes strictly convex; nearest first.
-    struct Candidate {
-        double dist;
-        std::uint32_t order;
-        Vec2 p;
-    };
-    Candidate cands[64];
-    std::uint32_t nc = 0;
+    // the corner becomes strictly convex.
+    const Vec2 pw = plan.pw, d = plan.d;
     const double kOvershoot[] = {1e-4, 1e-2, 0.1, 0.3};
     const auto add = [&](Vec2 disp) {
         const double len = std::sqrt(dot(disp, disp));
         if (!(len > 0)) return;
         for (double f : kOvershoot) {
             const double dist = len * (1.0 + f);
-            if (dist > eps || nc >= 64) continue;
+            if (dist > plan.eps || cands.count >= MoveCandidates::kMax) continue;
             Vec2 p = pw + (1.0 + f) * disp;
-            if (!nudge && slide.x == 0.0 && ncons == 2) p.x = pw.x;  // stay exactly on the line
-            if (!nudge && slide.y == 0.0 && ncons == 2) p.y = pw.y;
-            cands[nc] = {dist, nc, p};
-            ++nc;
+            if (plan.slide.x == 0.0 && plan.ncons == 2) p.x = pw.x;  // stay exactly on the line
+            if (plan.slide.y == 0.0 && plan.ncons == 2) p.y = pw.y;
+            cands.at[cands.count] = {dist, cands.count, p};
+            ++cands.count;
         }
     };
-    const double side = cross(d, pw - pa);  // > 0: w left of a→b, i.e. the corner is reflex
-    if (nudge) {
-        // Steps of 2, 8, 32, ... ulps of the coordinates, off the rounded foot point, to the right
-        // of a→b (the side where the corner is convex).
-        const double scale = std::max({1.0, std::fabs(pw.x), std::fabs(pw.y)}) * 0x1p-52;
-        const double t = dot(pw - pa, d) / len2;
-        const Vec2 foot = pa + t * d;
-        const Vec2 nr = (1.0 / std::sqrt(len2)) * Vec2{d.y, -d.x};
-        for (int k = 1; k <= 21 && nc < 64; k += 2) {
-            const Vec2 p = foot + (scale * static_cast<double>(1u << k)) * nr;
-            const Vec2 disp = p - pw;
-            const double dist = std::sqrt(dot(disp, disp));
-            if (dist <= eps) cands[nc] = {dist, nc, p}, ++nc;
-        }
-    } else if (ncons == 2) {
-        const double den = cross(d, slide);
-        if (den != 0) add((-side / den) * slide);
-    } else {
-        const double t = dot(pw - pa, d) / len2;
-        const Vec2 foot = pa + t * d;
-        if (foot != pw) add(foot - pw);
-        else add(1e-6 * Vec2{d.y, -d.x});  // exactly on the chord: step off it, to the right
-        for (std::uint32_t e : ring) {
-            const std::uint32_t c = head(e);
-            if (c == a || c == b) continue;
-            const Vec2 dir = pos_[c] - pw;
-            const double den = cross(d, dir);
-            if (den == 0) continue;
-            const double s = -side / den;
-            if (s > 0 && s < 1) add(s * dir);
-        }
+    const double side = cross(d, pw - plan.pa);  // > 0: w left of a→b, i.e. the corner is reflex
+    if (plan.ncons == 2) {
+        const double den = cross(d, plan.slide);
+        if (den != 0) add((-side / den) * plan.slide);
+        return;
     }
-    std::sort(cands, cands + nc, [](const Candidate& x, const Candidate& y) {
+    const double t = dot(pw - plan.pa, d) / plan.len2;
+    const Vec2 foot = plan.pa + t * d;
+    if (foot != pw) add(foot - pw);
+    else add(1e-6 * Vec2{d.y, -d.x});  // exactly on the chord: step off it, to the right
+    for (std::uint32_t e : ring_move_) {
+        const std::uint32_t c = head(e);
+        if (c == plan.a || c == plan.b) continue;
+        const Vec2 dir = pos_[c] - pw;
+        const double den = cross(d, dir);
+        if (den == 0) continue;
+        const double s = -side / den;
+        if (s > 0 && s < 1) add(s * dir);
+    }
+}
+
+bool Merger::accept_first_move(std::uint32_t w, const MovePlan& plan, MoveCandidates& cands) {
+    MoveCandidate* const first = cands.at;
+    std::sort(first, first + cands.count, [](const MoveCandidate& x, const MoveCandidate& y) {
         return x.dist != y.dist ? x.dist < y.dist : x.order < y.order;
     });
-    for (std::uint32_t i = 0; i < nc; ++i) {
-        const Vec2 p = cands[i].p;
+    const Vec2 pw = plan.pw;
+    for (std::uint32_t i = 0; i < cands.count; ++i) {
+        const Vec2 p = cands.at[i].p;
         if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-        if (!(orient2d(pa, p, pb) > 0)) continue;
+        if (!(orient2d(plan.pa, p, plan.pb) > 0)) continue;
         pos_[w] = p;  // tentative, not journaled: restored below unless accepted
         const bool ok = faces_ok_around(w, pw, merged_face_edge_);
         pos_[w] = pw;
         if (ok) {
             set_pos(w, p);
             moved_.push_back(w);
-            pending_max_move_ = std::max(pending_max_move_, cands[i].dist);
+            pending_max_move_ = std::max(pending_max_move_, cands.at[i].dist);
             return true;
         }
     }
