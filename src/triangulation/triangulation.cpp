@@ -54,6 +54,23 @@ std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y) {
     return d;
 }
 
+// One piece a-b of the input segment oa-ob being inserted (crossing points are rounded, so a
+// piece may be a hair off its input segment's line).
+struct SegmentPiece {
+    std::uint32_t a, b, oa, ob;
+    Vec2 pa, pb, poa, pob;
+    bool is_piece;  // a-b is not the whole input segment
+};
+
+// Where the walk along a piece starts (triangle and the index of a in it), where it ends (b, or
+// a vertex on the piece), and whether it split the piece at a crossed constrained edge instead.
+struct SegmentWalk {
+    std::uint32_t start = kNoIndex;
+    int start_k = -1;
+    std::uint32_t end = kNoIndex;
+    bool split = false;
+};
+
 struct Builder {
     Work w;
     std::vector<VertexKind> kind;
@@ -70,6 +87,11 @@ struct Builder {
     Status insert_point(std::uint32_t v, std::uint32_t start, std::uint32_t& used_vertex);
     std::uint32_t real_triangle_at(std::uint32_t v);
     Status insert_segment(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob);
+    bool on_segment_line(const SegmentPiece& s, std::uint32_t q, double o_piece) const;
+    bool queue_crosses(std::uint32_t from, std::uint32_t q) const;
+    bool split_at_vertex_by_start(const SegmentPiece& s, SegmentWalk& walk);
+    Status walk_crossed_edges(const SegmentPiece& s, SegmentWalk& walk);
+    Status flip_crossed_edges(const SegmentPiece& s, std::uint32_t end);
     Status split_at_crossing(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob, std::uint32_t t, int edge);
     void restore_delaunay();
 };
@@ -177,6 +199,9 @@ Status Builder::split_at_crossing(std::uint32_t a, std::uint32_t b, std::uint32_
     return Status::success();
 }
 
+// Step 3 for one piece: an existing edge is constrained; a vertex on the open piece splits it;
+// otherwise the walk collects the crossed edges (splitting at a constrained one) and the flips
+// clear them.
 Status Builder::insert_segment(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob) {
     if (a == b) return Status::success();
     std::uint32_t t;
@@ -187,99 +212,119 @@ Status Builder::insert_segment(std::uint32_t a, std::uint32_t b, std::uint32_t o
         w.set_constrained(t, e, true);
         return Status::success();
     }
-    const Vec2 pa = w.points[a], pb = w.points[b];
-    // q is on the segment when exactly on the piece's line, or exactly on the input segment's
-    // line (when the piece starts or ends at a rounded crossing point).
-    const bool is_piece = oa != a || ob != b;
-    const Vec2 poa = w.points[oa], pob = w.points[ob];
-    auto on_line = [&](std::uint32_t q, double o_piece) {
-        return o_piece == 0 || (is_piece && q != oa && q != ob && orient2d(poa, pob, w.points[q]) == 0);
-    };
-    // Do all edges crossed so far strictly cross a-q? (Then a-q can replace a-b up to q.)
-    auto all_cross = [&](std::uint32_t from, std::uint32_t q) {
-        const Vec2 pf = w.points[from], pq = w.points[q];
-        for (const auto& e : queue) {
-            const Vec2 e0 = w.points[e[0]], e1 = w.points[e[1]];
-            const double s0 = orient2d(pf, pq, e0), s1 = orient2d(pf, pq, e1);
-            const double s2 = orient2d(e0, e1, pf), s3 = orient2d(e0, e1, pq);
-            if (!((s0 > 0 && s1 < 0) || (s0 < 0 && s1 > 0)) || !((s2 > 0 && s3 < 0) || (s2 < 0 && s3 > 0))) return false;
-        }
-        return true;
-    };
-    // Find the triangle at a whose corner contains the direction to b, or a vertex on the ray.
-    w.star(a, scratch_star);
-    std::uint32_t start = kNoIndex;
-    int start_k = -1;
-    for (std::uint32_t s : scratch_star) {
-        if (w.is_ghost(s)) continue;
-        const int ka = w.index_of(s, a);
-        const std::uint32_t u = w.tri[s][next3(ka)], v = w.tri[s][prev3(ka)];
-        const double ou = orient2d(pa, w.points[u], pb), ov = orient2d(pa, w.points[v], pb);
+    const SegmentPiece s{a, b, oa, ob, w.points[a], w.points[b], w.points[oa], w.points[ob], oa != a || ob != b};
+    SegmentWalk walk;
+    if (split_at_vertex_by_start(s, walk)) return Status::success();
+    if (walk.start == kNoIndex) return Status::error(StatusCode::internal_error, "triangulate: lost a segment's start");
+    const Status walked = walk_crossed_edges(s, walk);
+    if (!walked || walk.split) return walked;
+    return flip_crossed_edges(s, walk.end);
+}
+
+// q is on the segment when exactly on the piece's line, or exactly on the input segment's
+// line (when the piece starts or ends at a rounded crossing point).
+bool Builder::on_segment_line(const SegmentPiece& s, std::uint32_t q, double o_piece) const {
+    return o_piece == 0 || (s.is_piece && q != s.oa && q != s.ob && orient2d(s.poa, s.pob, w.points[q]) == 0);
+}
+
+// Do all edges crossed so far strictly cross from-q? (Then from-q can replace the piece up to q.)
+bool Builder::queue_crosses(std::uint32_t from, std::uint32_t q) const {
+    const Vec2 pf = w.points[from], pq = w.points[q];
+    for (const auto& e : queue) {
+        const Vec2 e0 = w.points[e[0]], e1 = w.points[e[1]];
+        const double s0 = orient2d(pf, pq, e0), s1 = orient2d(pf, pq, e1);
+        const double s2 = orient2d(e0, e1, pf), s3 = orient2d(e0, e1, pq);
+        if (!((s0 > 0 && s1 < 0) || (s0 < 0 && s1 > 0)) || !((s2 > 0 && s3 < 0) || (s2 < 0 && s3 > 0))) return false;
+    }
+    return true;
+}
+
+// Finds the triangle at a whose corner contains the direction to b (walk.start), or a vertex on
+// the open piece next to a: then the piece is split there (both halves pending) and it returns true.
+bool Builder::split_at_vertex_by_start(const SegmentPiece& s, SegmentWalk& walk) {
+    w.star(s.a, scratch_star);
+    for (std::uint32_t t : scratch_star) {
+        if (w.is_ghost(t)) continue;
+        const int ka = w.index_of(t, s.a);
+        const std::uint32_t u = w.tri[t][next3(ka)], v = w.tri[t][prev3(ka)];
+        const double ou = orient2d(s.pa, w.points[u], s.pb), ov = orient2d(s.pa, w.points[v], s.pb);
         for (std::uint32_t q : {u, v}) {
             const double o = q == u ? ou : ov;
             // Exact: the angles at a and at b of triangle a-q-b both acute (dot2d), i.e. q projects
             // inside the open segment, however long the segment is against q's distance to a or b.
-            if (on_line(q, o) && dot2d(w.points[q], pb, pa) > 0 && dot2d(w.points[q], pa, pb) > 0) {
+            if (on_segment_line(s, q, o) && dot2d(w.points[q], s.pb, s.pa) > 0 && dot2d(w.points[q], s.pa, s.pb) > 0) {
                 // q lies on the open segment ab (it is not b, or the edge would exist).
                 ++report->vertices_on_segments;
-                pending.push_back({q, b, oa, ob});
-                pending.push_back({a, q, oa, ob});
-                return Status::success();
+                pending.push_back({q, s.b, s.oa, s.ob});
+                pending.push_back({s.a, q, s.oa, s.ob});
+                return true;
             }
         }
         if (ou > 0 && ov < 0) {
-            start = s;
-            start_k = ka;
+            walk.start = t;
+            walk.start_k = ka;
         }
     }
-    if (start == kNoIndex) return Status::error(StatusCode::internal_error, "triangulate: lost a segment's start");
+    return false;
+}
 
-    // Walk to b, collecting the crossed edges (u right of a→b, v left).
+// Walks from walk.start towards b, collecting the crossed edges in `queue` (u right of a→b, v
+// left). Ends at b, or at a vertex on the segment (walk.end, the rest pending), or splits at a
+// crossed constrained edge (walk.split).
+Status Builder::walk_crossed_edges(const SegmentPiece& s, SegmentWalk& walk) {
     queue.clear();
-    std::uint32_t cur = start;
-    int edge = start_k;
-    std::uint32_t u = w.tri[cur][next3(start_k)], v = w.tri[cur][prev3(start_k)];
-    std::uint32_t end = b;
+    std::uint32_t cur = walk.start;
+    int edge = walk.start_k;
+    std::uint32_t u = w.tri[cur][next3(edge)], v = w.tri[cur][prev3(edge)];
+    walk.end = s.b;
     for (std::size_t guard = 0;; ++guard) {
         if (guard > w.tri.size()) return Status::error(StatusCode::internal_error, "triangulate: segment walk did not end");
-        if (w.con[cur][edge]) return split_at_crossing(a, b, oa, ob, cur, edge);
-        queue.push_back({u, v});
-        const std::uint32_t s = w.nbr[cur][edge];
-        if (s == kNoIndex || w.is_ghost(s))
-            return Status::error(StatusCode::internal_error, "triangulate: segment left the hull");
-        const int ks = w.opposite_index(s, u, v);
-        const std::uint32_t q = w.tri[s][ks];
-        if (q == b) break;
-        const double oq = orient2d(pa, pb, w.points[q]);
-        if (oq == 0 || (on_line(q, oq) && all_cross(a, q))) {
-            ++report->vertices_on_segments;
-            pending.push_back({q, b, oa, ob});
-            end = q;
-            break;
+        if (w.con[cur][edge]) {
+            walk.split = true;
+            return split_at_crossing(s.a, s.b, s.oa, s.ob, cur, edge);
         }
-        cur = s;
+        queue.push_back({u, v});
+        const std::uint32_t t = w.nbr[cur][edge];
+        if (t == kNoIndex || w.is_ghost(t)) return Status::error(StatusCode::internal_error, "triangulate: segment left the hull");
+        const int kt = w.opposite_index(t, u, v);
+        const std::uint32_t q = w.tri[t][kt];
+        if (q == s.b) return Status::success();
+        const double oq = orient2d(s.pa, s.pb, w.points[q]);
+        if (oq == 0 || (on_segment_line(s, q, oq) && queue_crosses(s.a, q))) {
+            ++report->vertices_on_segments;
+            pending.push_back({q, s.b, s.oa, s.ob});
+            walk.end = q;
+            return Status::success();
+        }
+        cur = t;
         if (oq > 0) {
-            edge = next3(ks);
+            edge = next3(kt);
             v = q;
         } else {
-            edge = prev3(ks);
+            edge = prev3(kt);
             u = q;
         }
     }
-    // Flip the crossed edges away (Sloan): each flip of a strictly convex quadrilateral either
-    // removes a crossing or keeps it queued; a non-convex one waits for its neighbours.
+}
+
+// Flips the crossed edges away (Sloan): each flip of a strictly convex quadrilateral either
+// removes a crossing or keeps it queued; a non-convex one waits for its neighbours. Then a-end
+// is an edge: constrain it and restore Delaunay around the new edges.
+Status Builder::flip_crossed_edges(const SegmentPiece& s, std::uint32_t end) {
     const Vec2 pe = w.points[end];
     new_edges.clear();
     std::size_t head = 0;
     const std::size_t max_iterations = 64 * (queue.size() + 4) * (queue.size() + 4);
+    std::uint32_t t;
+    int k;
     for (std::size_t iter = 0; head < queue.size(); ++iter) {
         if (iter > max_iterations) return Status::error(StatusCode::internal_error, "triangulate: segment flips did not end");
         const auto e = queue[head++];
         if (!w.find_edge(e[0], e[1], t, k)) return Status::error(StatusCode::internal_error, "triangulate: lost a crossed edge");
         const int i = prev3(k);
         const std::uint32_t p = w.tri[t][i];
-        const std::uint32_t s = w.nbr[t][i];
-        const std::uint32_t q = w.tri[s][w.opposite_index(s, e[0], e[1])];
+        const std::uint32_t n = w.nbr[t][i];
+        const std::uint32_t q = w.tri[n][w.opposite_index(n, e[0], e[1])];
         const double o1 = orient2d(w.points[p], w.points[q], w.points[e[0]]);
         const double o2 = orient2d(w.points[p], w.points[q], w.points[e[1]]);
         if (!((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0))) {
@@ -287,14 +332,14 @@ Status Builder::insert_segment(std::uint32_t a, std::uint32_t b, std::uint32_t o
             continue;
         }
         w.flip(t, i);
-        const bool touches_end = p == a || p == end || q == a || q == end;
-        const double op = orient2d(pa, pe, w.points[p]), oq = orient2d(pa, pe, w.points[q]);
+        const bool touches_end = p == s.a || p == end || q == s.a || q == end;
+        const double op = orient2d(s.pa, pe, w.points[p]), oq = orient2d(s.pa, pe, w.points[q]);
         if (!touches_end && ((op > 0 && oq < 0) || (op < 0 && oq > 0)))
             queue.push_back({p, q});
         else
             new_edges.push_back({p, q});
     }
-    if (!w.find_edge(a, end, t, k)) return Status::error(StatusCode::internal_error, "triangulate: segment missing after flips");
+    if (!w.find_edge(s.a, end, t, k)) return Status::error(StatusCode::internal_error, "triangulate: segment missing after flips");
     w.set_constrained(t, prev3(k), true);
     restore_delaunay();
     return Status::success();
