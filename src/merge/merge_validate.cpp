@@ -138,6 +138,128 @@ bool covered(const PolygonMesh& m, const std::vector<std::pair<std::uint32_t, st
     return reach >= 1.0 - tol_t;
 }
 
+using DirectedEdges = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+// Every vertex finite and inside the image rectangle.
+void check_convex_mesh_vertices(const PolygonMesh& mesh, double width, double height, Problem& pr) {
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const Vec2 v = mesh.vertices[i];
+        if (!std::isfinite(v.x) || !std::isfinite(v.y) || v.x < 0 || v.y < 0 || v.x > width || v.y > height) {
+            ++pr.r.outside_vertices;
+            pr.note("vertex " + std::to_string(i) + " is outside the image or not finite");
+        }
+    }
+}
+
+// At least 3 vertex indices, in range and pairwise distinct (`sorted` is scratch).
+bool convex_face_indices_ok(const std::vector<std::uint32_t>& face, std::size_t nv, std::vector<std::uint32_t>& sorted) {
+    bool ok = face.size() >= 3;
+    for (std::uint32_t v : face) ok = ok && v < nv;
+    if (!ok) return false;
+    sorted = face;
+    std::sort(sorted.begin(), sorted.end());
+    return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+}
+
+// Face f (its points `pts`): every corner a strict left turn with its angle at least the bound,
+// and the face winding once. Lowers `min_angle` to the face's smallest angle.
+void check_convex_face(const std::vector<Vec2>& pts, std::size_t f, double min_angle_deg, double& min_angle,
+                       Problem& pr) {
+    const std::size_t n = pts.size();
+    bool convex = true;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 p = pts[(i + n - 1) % n], q = pts[i], s = pts[(i + 1) % n];
+        if (!(orient2d(p, q, s) > 0)) convex = false;
+        const double ang = corner_angle(p, q, s) * (180.0 / kPi);
+        min_angle = std::min(min_angle, ang);
+        if (ang < min_angle_deg - kAngleAllowanceDeg) {
+            ++pr.r.small_angles;
+            pr.note("face " + std::to_string(f) + " has an angle of " + std::to_string(ang) + " deg, below " +
+                        std::to_string(min_angle_deg),
+                    f);
+        }
+    }
+    if (!convex || !merge_detail::winds_once(pts)) {
+        ++pr.r.non_convex_faces;
+        pr.note("face " + std::to_string(f) + " is not simple and strictly convex", f);
+    }
+}
+
+// The faces one by one (indices, convexity, angles); returns their directed edges, sorted, and
+// sets the report's smallest angle and `area` (the sum of the faces' signed areas).
+DirectedEdges check_convex_faces(const PolygonMesh& mesh, double min_angle_deg, double& area, Problem& pr) {
+    double min_angle = 180.0;
+    DirectedEdges directed;
+    std::vector<Vec2> pts;
+    std::vector<std::uint32_t> sorted;
+    area = 0.0;
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        const auto& face = mesh.faces[f];
+        if (!convex_face_indices_ok(face, mesh.vertices.size(), sorted)) {
+            ++pr.r.bad_indices;
+            pr.note("face " + std::to_string(f) + " has bad or repeated vertex indices", f);
+            continue;
+        }
+        pts.clear();
+        for (std::uint32_t v : face) pts.push_back(mesh.vertices[v]);
+        check_convex_face(pts, f, min_angle_deg, min_angle, pr);
+        area += 0.5 * twice_signed_area(pts);
+        for (std::size_t i = 0; i < face.size(); ++i) directed.emplace_back(face[i], face[(i + 1) % face.size()]);
+    }
+    pr.r.min_angle_deg = mesh.faces.empty() ? 0.0 : min_angle;
+    if (mesh.faces.empty()) pr.note("the mesh has no faces");
+    std::sort(directed.begin(), directed.end());
+    return directed;
+}
+
+// A tiling: every directed edge once, with a twin exactly when it is not on the border.
+void check_convex_edge_pairing(const PolygonMesh& mesh, const DirectedEdges& directed, double width, double height,
+                               Problem& pr) {
+    for (std::size_t i = 0; i < directed.size(); ++i) {
+        const auto e = directed[i];
+        if (i > 0 && directed[i - 1] == e) {
+            ++pr.r.unmatched_edges;
+            pr.note("edge " + std::to_string(e.first) + "-" + std::to_string(e.second) +
+                    " is used twice in the same direction");
+            continue;
+        }
+        const bool has_twin = std::binary_search(directed.begin(), directed.end(), std::make_pair(e.second, e.first));
+        const bool border = on_border_side(mesh.vertices[e.first], mesh.vertices[e.second], width, height);
+        if (has_twin == border) {
+            ++pr.r.unmatched_edges;
+            pr.note("edge " + std::to_string(e.first) + "-" + std::to_string(e.second) +
+                    (border ? " on the border has a second face" : " has no face on its other side"));
+        }
+    }
+}
+
+// Every graph segment covered by a chain of mesh edges.
+void check_graph_covered(const PolygonMesh& mesh, const DirectedEdges& directed, const Pslg& graph, double width,
+                         double height, Problem& pr) {
+    // Undirected edges, each once.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+    for (const auto& e : directed) {
+        if (e.first < e.second || !std::binary_search(directed.begin(), directed.end(), std::make_pair(e.second, e.first)))
+            edges.emplace_back(std::min(e.first, e.second), std::max(e.first, e.second));
+    }
+    EdgeGrid grid;
+    build_grid(mesh, edges, width, height, grid);
+    std::vector<std::uint32_t> cand;
+    std::vector<std::pair<double, double>> iv;
+    for (std::size_t s = 0; s < graph.segments.size(); ++s) {
+        const auto seg = graph.segments[s];
+        if (seg[0] >= graph.vertices.size() || seg[1] >= graph.vertices.size()) {
+            ++pr.r.uncovered_graph_edges;
+            pr.note("graph segment " + std::to_string(s) + " has a bad vertex index");
+            continue;
+        }
+        if (!covered(mesh, edges, grid, graph.vertices[seg[0]], graph.vertices[seg[1]], cand, iv)) {
+            ++pr.r.uncovered_graph_edges;
+            pr.note("graph segment " + std::to_string(s) + " is not covered by mesh edges");
+        }
+    }
+}
+
 }  // namespace
 
 double min_face_angle_deg(const PolygonMesh& mesh) {
@@ -153,112 +275,20 @@ double min_face_angle_deg(const PolygonMesh& mesh) {
     return mesh.faces.empty() ? 0.0 : best * (180.0 / kPi);
 }
 
+// The checks of the file header, in its order.
 ConvexMeshReport validate_convex_mesh(const PolygonMesh& mesh, double width, double height,
                                       const Pslg* graph, double min_angle_deg) {
     ConvexMeshReport r;
     Problem pr{r};
-    const std::size_t nv = mesh.vertices.size();
-    for (std::size_t i = 0; i < nv; ++i) {
-        const Vec2 v = mesh.vertices[i];
-        if (!std::isfinite(v.x) || !std::isfinite(v.y) || v.x < 0 || v.y < 0 || v.x > width ||
-            v.y > height) {
-            ++r.outside_vertices;
-            pr.note("vertex " + std::to_string(i) + " is outside the image or not finite");
-        }
-    }
-    double min_angle = 180.0;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> directed;
-    std::vector<Vec2> pts;
-    std::vector<std::uint32_t> sorted;
+    check_convex_mesh_vertices(mesh, width, height, pr);
     double area = 0.0;
-    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-        const auto& face = mesh.faces[f];
-        const std::size_t n = face.size();
-        bool indices_ok = n >= 3;
-        for (std::uint32_t v : face) indices_ok = indices_ok && v < nv;
-        if (indices_ok) {
-            sorted = face;
-            std::sort(sorted.begin(), sorted.end());
-            indices_ok = std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
-        }
-        if (!indices_ok) {
-            ++r.bad_indices;
-            pr.note("face " + std::to_string(f) + " has bad or repeated vertex indices", f);
-            continue;
-        }
-        pts.clear();
-        for (std::uint32_t v : face) pts.push_back(mesh.vertices[v]);
-        bool convex = true;
-        for (std::size_t i = 0; i < n; ++i) {
-            const Vec2 p = pts[(i + n - 1) % n], q = pts[i], s = pts[(i + 1) % n];
-            if (!(orient2d(p, q, s) > 0)) convex = false;
-            const double ang = corner_angle(p, q, s) * (180.0 / kPi);
-            min_angle = std::min(min_angle, ang);
-            if (ang < min_angle_deg - kAngleAllowanceDeg) {
-                ++r.small_angles;
-                pr.note("face " + std::to_string(f) + " has an angle of " + std::to_string(ang) +
-                            " deg, below " + std::to_string(min_angle_deg),
-                        f);
-            }
-        }
-        if (!convex || !merge_detail::winds_once(pts)) {
-            ++r.non_convex_faces;
-            pr.note("face " + std::to_string(f) + " is not simple and strictly convex", f);
-        }
-        area += 0.5 * twice_signed_area(pts);
-        for (std::size_t i = 0; i < n; ++i) directed.emplace_back(face[i], face[(i + 1) % n]);
-    }
-    r.min_angle_deg = mesh.faces.empty() ? 0.0 : min_angle;
-    if (mesh.faces.empty()) pr.note("the mesh has no faces");
-
-    std::sort(directed.begin(), directed.end());
-    for (std::size_t i = 0; i < directed.size(); ++i) {
-        const auto e = directed[i];
-        if (i > 0 && directed[i - 1] == e) {
-            ++r.unmatched_edges;
-            pr.note("edge " + std::to_string(e.first) + "-" + std::to_string(e.second) +
-                    " is used twice in the same direction");
-            continue;
-        }
-        const bool has_twin =
-            std::binary_search(directed.begin(), directed.end(), std::make_pair(e.second, e.first));
-        const bool border = on_border_side(mesh.vertices[e.first], mesh.vertices[e.second], width, height);
-        if (has_twin == border) {
-            ++r.unmatched_edges;
-            pr.note("edge " + std::to_string(e.first) + "-" + std::to_string(e.second) +
-                    (border ? " on the border has a second face" : " has no face on its other side"));
-        }
-    }
+    const DirectedEdges directed = check_convex_faces(mesh, min_angle_deg, area, pr);
+    check_convex_edge_pairing(mesh, directed, width, height, pr);
     r.area_sum = area;
     r.area_error = std::fabs(area - width * height);
     r.area_mismatch = !(r.area_error <= kRelativeAreaTolerance * width * height);
     if (r.area_mismatch) pr.note("face areas sum to " + std::to_string(area) + ", not W*H");
-
-    if (graph != nullptr && r.bad_indices == 0) {
-        // Undirected edges, each once.
-        std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-        for (const auto& e : directed) {
-            if (e.first < e.second ||
-                !std::binary_search(directed.begin(), directed.end(), std::make_pair(e.second, e.first)))
-                edges.emplace_back(std::min(e.first, e.second), std::max(e.first, e.second));
-        }
-        EdgeGrid grid;
-        build_grid(mesh, edges, width, height, grid);
-        std::vector<std::uint32_t> cand;
-        std::vector<std::pair<double, double>> iv;
-        for (std::size_t s = 0; s < graph->segments.size(); ++s) {
-            const auto seg = graph->segments[s];
-            if (seg[0] >= graph->vertices.size() || seg[1] >= graph->vertices.size()) {
-                ++r.uncovered_graph_edges;
-                pr.note("graph segment " + std::to_string(s) + " has a bad vertex index");
-                continue;
-            }
-            if (!covered(mesh, edges, grid, graph->vertices[seg[0]], graph->vertices[seg[1]], cand, iv)) {
-                ++r.uncovered_graph_edges;
-                pr.note("graph segment " + std::to_string(s) + " is not covered by mesh edges");
-            }
-        }
-    }
+    if (graph != nullptr && r.bad_indices == 0) check_graph_covered(mesh, directed, *graph, width, height, pr);
     return r;
 }
 
