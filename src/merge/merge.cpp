@@ -56,7 +56,10 @@ bool Merger::polygon_convex(const std::vector<std::uint32_t>& verts) const {
 // Building
 // ---------------------------------------------------------------------------------------------
 
-Status Merger::build(const TriMesh& mesh) {
+namespace {
+
+// The sizes fit 32-bit half-edge indices and every vertex is finite.
+Status check_merge_mesh(const TriMesh& mesh) {
     const std::size_t nv = mesh.vertices.size();
     const std::size_t nt = mesh.triangles.size();
     if (nt == 0) return Status::error(StatusCode::invalid_argument, "merge: the mesh has no triangles");
@@ -70,6 +73,39 @@ Status Merger::build(const TriMesh& mesh) {
             return Status::error(StatusCode::invalid_argument,
                                  "merge: vertex " + std::to_string(i) + " is not finite");
     }
+    return Status::success();
+}
+
+}  // namespace
+
+// The steps: check the mesh, one face per triangle (three half-edges), twins across the
+// neighbour links, twins and constrained flags symmetric, degrees, the graph's vertices.
+Status Merger::build(const TriMesh& mesh) {
+    const Status checked = check_merge_mesh(mesh);
+    if (!checked) return checked;
+    const Status faces = link_triangle_faces(mesh);
+    if (!faces) return faces;
+    const Status twins = link_twins(mesh);
+    if (!twins) return twins;
+    const Status symmetric = make_twins_symmetric();
+    if (!symmetric) return symmetric;
+    count_degrees(mesh.vertices.size());
+    // Vertices of G (input or crossing vertices) without constrained edges are isolated points of
+    // G (Algorithm 3 keeps short segments as points): pass 2 must not move them.
+    const std::size_t nv = mesh.vertices.size();
+    graph_vertex_.assign(nv, 0);
+    if (mesh.kind.size() == nv) {
+        for (std::size_t v = 0; v < nv; ++v)
+            graph_vertex_[v] = mesh.kind[v] == VertexKind::input || mesh.kind[v] == VertexKind::crossing;
+    }
+    faces_ = mesh.triangles.size();
+    stats.triangles = mesh.triangles.size();
+    return Status::success();
+}
+
+Status Merger::link_triangle_faces(const TriMesh& mesh) {
+    const std::size_t nv = mesh.vertices.size();
+    const std::size_t nt = mesh.triangles.size();
     pos_ = mesh.vertices;
     const std::size_t nh = 3 * nt;
     origin_.assign(nh, 0);
@@ -96,6 +132,11 @@ Status Merger::build(const TriMesh& mesh) {
             prev_[h] = static_cast<std::uint32_t>(3 * t) + (k + 2) % 3;
         }
     }
+    return Status::success();
+}
+
+Status Merger::link_twins(const TriMesh& mesh) {
+    const std::size_t nt = mesh.triangles.size();
     for (std::size_t t = 0; t < nt; ++t) {
         for (std::uint32_t k = 0; k < 3; ++k) {
             const std::uint32_t h = static_cast<std::uint32_t>(3 * t) + k;
@@ -124,8 +165,12 @@ Status Merger::build(const TriMesh& mesh) {
             if (c) constrained_[h] = 1;
         }
     }
+    return Status::success();
+}
+
+Status Merger::make_twins_symmetric() {
     // Constrained flags symmetric (either side marking the edge suffices); twins symmetric.
-    for (std::uint32_t h = 0; h < nh; ++h) {
+    for (std::uint32_t h = 0; h < twin_.size(); ++h) {
         const std::uint32_t g = twin_[h];
         if (g == kNoIndex) continue;
         if (twin_[g] != h)
@@ -133,25 +178,19 @@ Status Merger::build(const TriMesh& mesh) {
                                  "merge: asymmetric neighbours at triangle " + std::to_string(h / 3));
         if (constrained_[g]) constrained_[h] = 1;
     }
+    return Status::success();
+}
+
+void Merger::count_degrees(std::size_t nv) {
     degree_.assign(nv, 0);
     vert_edge_.assign(nv, kNoIndex);
-    for (std::uint32_t h = 0; h < nh; ++h) {
+    for (std::uint32_t h = 0; h < origin_.size(); ++h) {
         if (vert_edge_[origin_[h]] == kNoIndex) vert_edge_[origin_[h]] = h;
         if (twin_[h] == kNoIndex || h < twin_[h]) {
             ++degree_[origin_[h]];
             ++degree_[head(h)];
         }
     }
-    // Vertices of G (input or crossing vertices) without constrained edges are isolated points of
-    // G (Algorithm 3 keeps short segments as points): pass 2 must not move them.
-    graph_vertex_.assign(nv, 0);
-    if (mesh.kind.size() == nv) {
-        for (std::size_t v = 0; v < nv; ++v)
-            graph_vertex_[v] = mesh.kind[v] == VertexKind::input || mesh.kind[v] == VertexKind::crossing;
-    }
-    faces_ = nt;
-    stats.triangles = nt;
-    return Status::success();
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -79,6 +79,17 @@ public:
     void set_target(std::size_t target) { opt_.target_faces = target; }
 
 private:
+    // --- build() steps ----------------------------------------------------------------------
+    /// One face per triangle: half-edges 3t..3t+2 linked in a cycle (bad index or orientation:
+    /// invalid_argument).
+    Status link_triangle_faces(const TriMesh& mesh);
+    /// The twin of each half-edge from the neighbour links; boundary and constrained flags.
+    Status link_twins(const TriMesh& mesh);
+    /// Twins must be mutual; a constrained flag on either side constrains both.
+    Status make_twins_symmetric();
+    /// Each vertex's degree and one out-half-edge.
+    void count_degrees(std::size_t nv);
+
     // --- topology helpers -------------------------------------------------------------------
     std::uint32_t head(std::uint32_t h) const { return origin_[next_[h]]; }
     bool target_reached() const { return opt_.target_faces != 0 && faces_ <= opt_.target_faces; }
