@@ -444,6 +444,121 @@ void accumulate(const Coverage& cov, const ChannelSet& set, std::vector<double>&
     }
 }
 
+Status check_fit_inputs(const Coverage& cov, const ImageView* images, std::size_t count, const FitOptions& options) {
+    if (count == 0) return bad("colors: no image to fit");
+    for (std::size_t i = 0; i < count; ++i) {
+        Status st = check_inputs(cov, images[i]);
+        if (!st) return st;
+    }
+    if (!(options.relative_tolerance >= 0) || !(options.regularization >= 0) ||
+        !std::isfinite(options.regularization))
+        return bad("colors: relative_tolerance and regularization must be >= 0");
+    if (options.threads < 1) return bad("colors: threads must be >= 1");
+    return Status::success();
+}
+
+// The normal equations of Definition 1 for every set channel (face-major, set.total values per
+// face): the matrix all channels share, the right-hand sides, the face areas and the
+// area-weighted means (the solver's start).
+struct FitSystem {
+    NormalMatrix m;
+    std::vector<double> area, b, mean;
+};
+
+// Means, regularisation. A face whose area is entirely below the rasteriser's resolution
+// (no pixel lists it) is decoupled: its row is the identity with the image mean as target.
+void regularize_fit_system(const Coverage& cov, std::size_t nk, const std::vector<double>& image_sum,
+                           const FitOptions& options, FitSystem& sys) {
+    const std::size_t s = cov.face_count;
+    const double npix = static_cast<double>(cov.pixel_count());
+    sys.mean.assign(s * nk, 0.0);
+    for (std::size_t j = 0; j < s; ++j) {
+        for (std::size_t c = 0; c < nk; ++c)
+            sys.mean[j * nk + c] = sys.area[j] > 0 ? sys.b[j * nk + c] / sys.area[j] : image_sum[c] / npix;
+        if (sys.area[j] > 0) {
+            sys.m.diag[j] += options.regularization * sys.area[j];
+            for (std::size_t c = 0; c < nk; ++c) sys.b[j * nk + c] *= 1.0 + options.regularization;
+        } else {
+            sys.m.diag[j] = 1.0;
+            for (std::size_t c = 0; c < nk; ++c) sys.b[j * nk + c] = sys.mean[j * nk + c];
+        }
+    }
+}
+
+Status build_fit_system(const Coverage& cov, const ChannelSet& set, const FitOptions& options, FitSystem& sys) {
+    const std::size_t nk = static_cast<std::size_t>(set.total);
+    const std::size_t s = cov.face_count;
+    // Pass over the pixels: diagonal Σ a², right-hand sides Σ a I, areas Σ a, image sums. The
+    // diagonal and the areas depend on the coverage only, so one pass serves every image.
+    sys.m.diag.assign(s, 0.0);
+    sys.area.assign(s, 0.0);
+    sys.b.assign(s * nk, 0.0);
+    std::vector<double> image_sum(nk, 0.0);
+    accumulate(cov, set, sys.m.diag, sys.area, sys.b, image_sum);
+    for (double v : image_sum)
+        if (!std::isfinite(v)) return bad("colors: the image has a NaN or infinite sample");
+    // The matrix, like the diagonal, is shared by all images and channels.
+    assemble_off_diagonal(cov, sys.m);
+    regularize_fit_system(cov, nk, image_sum, options, sys);
+    return Status::success();
+}
+
+// The solution of each set channel (face-major like the system) with its solver's iterations
+// and relative residual.
+struct ChannelSolutions {
+    std::vector<double> colors;
+    std::vector<std::uint32_t> iterations;
+    std::vector<double> residual;
+};
+
+// One solve per set channel, all with the same matrix; the channels are independent, so they
+// run on up to `threads` threads with the same bits.
+ChannelSolutions solve_fit_channels(const FitSystem& sys, std::size_t nk, const FitOptions& options) {
+    const std::size_t s = sys.area.size();
+    ChannelSolutions sol;
+    sol.colors.assign(s * nk, 0.0);
+    sol.iterations.assign(nk, 0);
+    sol.residual.assign(nk, 0.0);
+    detail::parallel_for(options.threads, nk, [&](std::size_t c, std::size_t) {
+        std::vector<double> rhs(s), x(s);
+        for (std::size_t j = 0; j < s; ++j) {
+            rhs[j] = sys.b[j * nk + c];
+            x[j] = sys.mean[j * nk + c];
+        }
+        sol.residual[c] = solve_normal_equations(sys.m, rhs, options.max_iterations, options.relative_tolerance, x,
+                                                 sol.iterations[c]);
+        for (std::size_t j = 0; j < s; ++j) sol.colors[j * nk + c] = x[j];
+    });
+    return sol;
+}
+
+// Image i's share of the set, in its own layout, with its errors re / re_mean; `area` is moved
+// in for the last image.
+void image_fit(const Coverage& cov, const ChannelSet& set, std::size_t i, const FitSystem& sys,
+               const ChannelSolutions& sol, double re, double re_mean, std::vector<double>&& area, ColorFit& out) {
+    const std::size_t s = cov.face_count;
+    const std::size_t nk = static_cast<std::size_t>(set.total);
+    const std::size_t nc = static_cast<std::size_t>(set.nc[i]);
+    const std::size_t f = static_cast<std::size_t>(set.first[i]);
+    out.channels = set.nc[i];
+    out.face_count = cov.face_count;
+    out.colors.resize(s * nc);
+    out.mean_colors.resize(s * nc);
+    for (std::size_t j = 0; j < s; ++j)
+        for (std::size_t c = 0; c < nc; ++c) {
+            out.colors[j * nc + c] = sol.colors[j * nk + f + c];
+            out.mean_colors[j * nc + c] = sys.mean[j * nk + f + c];
+        }
+    out.face_areas = std::move(area);
+    out.samples = cov.pixel_count() * nc;
+    out.re = re;
+    out.re_mean = re_mean;
+    out.rms = std::sqrt(out.re / static_cast<double>(out.samples));
+    out.nrms = nrms_percent(out.re, out.samples);
+    out.rms_mean = std::sqrt(out.re_mean / static_cast<double>(out.samples));
+    out.nrms_mean = nrms_percent(out.re_mean, out.samples);
+}
+
 }  // namespace
 
 Status reconstruction_error(const Coverage& cov, const ImageView& image,
@@ -472,101 +587,35 @@ Status fit_colors(const Coverage& cov, const ImageView& image, const FitOptions&
     return fit_colors(cov, &image, 1, options, &out);
 }
 
+// The steps: check, the normal equations (one pass over the pixels), one solve per channel,
+// the errors of the fit and of the means (one pass), each image's share. The fits are built in
+// locals and moved into `outs` only on success.
 Status fit_colors(const Coverage& cov, const ImageView* images, std::size_t count,
                   const FitOptions& options, ColorFit* outs) {
     for (std::size_t i = 0; i < count; ++i) outs[i] = ColorFit{};
-    if (count == 0) return bad("colors: no image to fit");
-    for (std::size_t i = 0; i < count; ++i) {
-        Status st = check_inputs(cov, images[i]);
-        if (!st) return st;
-    }
-    if (!(options.relative_tolerance >= 0) || !(options.regularization >= 0) ||
-        !std::isfinite(options.regularization))
-        return bad("colors: relative_tolerance and regularization must be >= 0");
-    if (options.threads < 1) return bad("colors: threads must be >= 1");
+    const Status checked = check_fit_inputs(cov, images, count, options);
+    if (!checked) return checked;
     const ChannelSet set(images, count);
     const std::size_t nk = static_cast<std::size_t>(set.total);
-    const std::size_t s = cov.face_count;
-
-    // Pass over the pixels: diagonal Σ a², right-hand sides Σ a I, areas Σ a, image sums. The
-    // diagonal and the areas depend on the coverage only, so one pass serves every image.
-    NormalMatrix m;
-    m.diag.assign(s, 0.0);
-    std::vector<double> area(s, 0.0), b(s * nk, 0.0), image_sum(nk, 0.0);
-    accumulate(cov, set, m.diag, area, b, image_sum);
-    for (double v : image_sum)
-        if (!std::isfinite(v)) return bad("colors: the image has a NaN or infinite sample");
-    // The matrix, like the diagonal, is shared by all images and channels.
-    assemble_off_diagonal(cov, m);
-
-    // Means, regularisation. A face whose area is entirely below the rasteriser's resolution
-    // (no pixel lists it) is decoupled: its row is the identity with the image mean as target.
-    const double npix = static_cast<double>(cov.pixel_count());
-    std::vector<double> mean(s * nk, 0.0);
-    for (std::size_t j = 0; j < s; ++j) {
-        for (std::size_t c = 0; c < nk; ++c)
-            mean[j * nk + c] = area[j] > 0 ? b[j * nk + c] / area[j] : image_sum[c] / npix;
-        if (area[j] > 0) {
-            m.diag[j] += options.regularization * area[j];
-            for (std::size_t c = 0; c < nk; ++c) b[j * nk + c] *= 1.0 + options.regularization;
-        } else {
-            m.diag[j] = 1.0;
-            for (std::size_t c = 0; c < nk; ++c) b[j * nk + c] = mean[j * nk + c];
-        }
-    }
-
-    // One solve per set channel, all with the same matrix; the channels are independent, so they
-    // run on up to `threads` threads with the same bits.
-    std::vector<double> colors(s * nk, 0.0);
-    std::vector<std::uint32_t> iterations(nk, 0);
-    std::vector<double> residual(nk, 0.0);
-    detail::parallel_for(options.threads, nk, [&](std::size_t c, std::size_t) {
-        std::vector<double> rhs(s), x(s);
-        for (std::size_t j = 0; j < s; ++j) {
-            rhs[j] = b[j * nk + c];
-            x[j] = mean[j * nk + c];
-        }
-        residual[c] = solve_normal_equations(m, rhs, options.max_iterations,
-                                             options.relative_tolerance, x, iterations[c]);
-        for (std::size_t j = 0; j < s; ++j) colors[j * nk + c] = x[j];
-    });
-    for (std::size_t i = 0; i < count; ++i) outs[i].converged = true;
+    FitSystem sys;
+    const Status built = build_fit_system(cov, set, options, sys);
+    if (!built) return built;
+    const ChannelSolutions sol = solve_fit_channels(sys, nk, options);
+    std::vector<ColorFit> fits(count);
+    for (std::size_t i = 0; i < count; ++i) fits[i].converged = true;
     for (std::size_t c = 0; c < nk; ++c) {
-        ColorFit& out = outs[set.image_of[c]];
-        out.iterations = std::max(out.iterations, iterations[c]);
-        out.relative_residual = std::max(out.relative_residual, residual[c]);
-        if (!(residual[c] <= options.relative_tolerance)) out.converged = false;
+        ColorFit& fit = fits[set.image_of[c]];
+        fit.iterations = std::max(fit.iterations, sol.iterations[c]);
+        fit.relative_residual = std::max(fit.relative_residual, sol.residual[c]);
+        if (!(sol.residual[c] <= options.relative_tolerance)) fit.converged = false;
     }
-
     std::vector<double> re(count), re_mean(count);
-    errors_of(cov, set, colors.data(), mean.data(), options.threads, re.data(), re_mean.data());
-
-    // Each image's share of the set, in its own layout.
+    errors_of(cov, set, sol.colors.data(), sys.mean.data(), options.threads, re.data(), re_mean.data());
     for (std::size_t i = 0; i < count; ++i) {
-        ColorFit& out = outs[i];
-        const std::size_t nc = static_cast<std::size_t>(set.nc[i]);
-        const std::size_t f = static_cast<std::size_t>(set.first[i]);
-        out.channels = set.nc[i];
-        out.face_count = cov.face_count;
-        out.colors.resize(s * nc);
-        out.mean_colors.resize(s * nc);
-        for (std::size_t j = 0; j < s; ++j)
-            for (std::size_t c = 0; c < nc; ++c) {
-                out.colors[j * nc + c] = colors[j * nk + f + c];
-                out.mean_colors[j * nc + c] = mean[j * nk + f + c];
-            }
-        if (i + 1 < count)
-            out.face_areas = area;
-        else
-            out.face_areas = std::move(area);
-        out.samples = cov.pixel_count() * nc;
-        out.re = re[i];
-        out.re_mean = re_mean[i];
-        out.rms = std::sqrt(out.re / static_cast<double>(out.samples));
-        out.nrms = nrms_percent(out.re, out.samples);
-        out.rms_mean = std::sqrt(out.re_mean / static_cast<double>(out.samples));
-        out.nrms_mean = nrms_percent(out.re_mean, out.samples);
+        std::vector<double> area = i + 1 < count ? sys.area : std::move(sys.area);
+        image_fit(cov, set, i, sys, sol, re[i], re_mean[i], std::move(area), fits[i]);
     }
+    for (std::size_t i = 0; i < count; ++i) outs[i] = std::move(fits[i]);
     return Status::success();
 }
 
