@@ -372,11 +372,43 @@ struct Refiner {
 
     void give_up(const std::array<std::uint32_t, 3>& v) { given_up.push_back(v); }
 
-    /// Tries to remove bad triangle t by inserting its circumcentre or off-centre.
+    /// Tries to remove bad triangle t by inserting its circumcentre or off-centre: locate the
+    /// point; beyond a constrained edge, split that edge instead; otherwise grow its Delaunay
+    /// cavity, split the subsegments the point encroaches instead, or insert it.
     void refine_triangle(std::uint32_t t) {
         const auto v = w.tri[t];
         double l2[3];
         const int s = shortest_edge(v, l2);
+        const Vec2 centre = insertion_point(v, s, l2);
+        if (!std::isfinite(centre.x) || !std::isfinite(centre.y)) return give_up(v);
+        const mesh_detail::Location loc = w.locate(centre, t, true);
+        if (loc.kind == LocateKind::blocked || (loc.kind == LocateKind::on_edge && w.con[loc.triangle][loc.edge]))
+            return split_blocking_edge(t, v, l2[s], loc);
+        if (loc.kind != LocateKind::in_triangle && loc.kind != LocateKind::on_edge) return give_up(v);
+        // The Delaunay cavity of the centre; every subsegment on its boundary it encroaches is
+        // split instead of inserting the centre.
+        collect_cavity(loc, centre);
+        if (!hits.empty()) {
+            // Split the encroached subsegments instead; revisit t only if one could be split
+            // (otherwise the centre goes in after all, encroaching only unsplittable pieces).
+            bool any = false;
+            for (const auto& h : hits) any = split_subsegment(h[0], h[1]) || any;
+            if (any || report->budget_exhausted) {
+                bad.push({l2[s], t, v});
+                return;
+            }
+            if (w.tri[t] != v) return;
+        }
+        if (report->steiner_points >= budget) {
+            report->budget_exhausted = true;
+            return;
+        }
+        insert_free_vertex(centre, loc);
+    }
+
+    /// The circumcentre of triangle v, or Üngör's off-centre over its shortest edge s (squared
+    /// edge lengths l2) when that lies closer to the edge.
+    Vec2 insertion_point(const std::array<std::uint32_t, 3>& v, int s, const double* l2) const {
         const Vec2 a = p(v[0]);
         const Vec2 b = p(v[1]) - a, c = p(v[2]) - a;
         const double den = 2 * cross(b, c);
@@ -389,24 +421,26 @@ struct Refiner {
             const double off = off_constant * std::sqrt(l2[s]);
             if (dc > off && dc > 0) centre = m + (off / dc) * to_c;
         }
-        if (!std::isfinite(centre.x) || !std::isfinite(centre.y)) return give_up(v);
+        return centre;
+    }
 
-        const mesh_detail::Location loc = w.locate(centre, t, true);
-        if (loc.kind == LocateKind::blocked || (loc.kind == LocateKind::on_edge && w.con[loc.triangle][loc.edge])) {
-            const std::uint32_t u = w.tri[loc.triangle][next3(loc.edge)], x = w.tri[loc.triangle][prev3(loc.edge)];
-            // The point lies beyond a constrained edge: split that edge instead, and come back
-            // to t later if that worked. If it cannot be split (too short, or a vertex so close
-            // to it that no split point keeps both sides positively oriented), t is left as it is.
-            if (split_subsegment(u, x))
-                bad.push({l2[s], t, v});
-            else if (!report->budget_exhausted)
-                give_up(v);
-            return;
-        }
-        if (loc.kind != LocateKind::in_triangle && loc.kind != LocateKind::on_edge) return give_up(v);
+    /// The point of bad triangle t (vertices v, queue key `key`) lies beyond the constrained edge
+    /// at `loc`: split that edge instead, and come back to t later if that worked. If it cannot
+    /// be split (too short, or a vertex so close to it that no split point keeps both sides
+    /// positively oriented), t is left as it is.
+    void split_blocking_edge(std::uint32_t t, const std::array<std::uint32_t, 3>& v, double key,
+                             const mesh_detail::Location& loc) {
+        const std::uint32_t u = w.tri[loc.triangle][next3(loc.edge)], x = w.tri[loc.triangle][prev3(loc.edge)];
+        if (split_subsegment(u, x))
+            bad.push({key, t, v});
+        else if (!report->budget_exhausted)
+            give_up(v);
+    }
 
-        // The Delaunay cavity of the centre; every subsegment on its boundary it encroaches is
-        // split instead of inserting the centre.
+    /// The Delaunay cavity of `centre` (located at `loc`) in `cavity`, its triangles stamped
+    /// `epoch`; the subsegments on its boundary that `centre` encroaches and that can be split
+    /// in `hits`.
+    void collect_cavity(const mesh_detail::Location& loc, Vec2 centre) {
         if (++epoch == 0) {
             std::fill(stamp.begin(), stamp.end(), 0u);
             epoch = 1;
@@ -439,21 +473,11 @@ struct Refiner {
                 }
             }
         }
-        if (!hits.empty()) {
-            // Split the encroached subsegments instead; revisit t only if one could be split
-            // (otherwise the centre goes in after all, encroaching only unsplittable pieces).
-            bool any = false;
-            for (const auto& h : hits) any = split_subsegment(h[0], h[1]) || any;
-            if (any || report->budget_exhausted) {
-                bad.push({l2[s], t, v});
-                return;
-            }
-            if (w.tri[t] != v) return;
-        }
-        if (report->steiner_points >= budget) {
-            report->budget_exhausted = true;
-            return;
-        }
+    }
+
+    /// Inserts `centre` as a free Steiner point: into its cavity (Bowyer–Watson), or by flips
+    /// from the triangle or edge at `loc` when the cavity's fan would not be valid.
+    void insert_free_vertex(Vec2 centre, const mesh_detail::Location& loc) {
         const std::uint32_t nv = add_vertex(centre, VertexKind::free, kNoIndex);
         if (!insert_into_cavity(nv)) {
             if (loc.kind == LocateKind::in_triangle)
