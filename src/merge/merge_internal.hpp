@@ -140,6 +140,21 @@ private:
     /// Without `full_check` only the two changed corners of each face are tested (the caller
     /// tests the merged face as a whole; the other face loses a vertex of a convex polygon).
     bool try_remove_degree2(std::uint32_t w, bool full_check);
+    /// A degree-2 vertex w between a and b: its half-edges e1 (w→b) and p1 (a→w) in face A,
+    /// x2 (w→a) and y2 (b→w) in face B (kNoIndex on the border), whether it is exactly straight,
+    /// and else its distance to the chord a-b.
+    struct Degree2Removal {
+        std::uint32_t e1 = kNoIndex, p1 = kNoIndex, x2 = kNoIndex, y2 = kNoIndex;
+        Vec2 pa, pb, pw;
+        bool exact = false;
+        double dist = 0.0;
+    };
+    /// Whether w is a degree-2 vertex that may go: exactly straight, or cut within the options.
+    bool plan_degree2_removal(std::uint32_t w, Degree2Removal& r) const;
+    /// Face F = [w, after, ..., before] without w: the two changed corners keep their angles
+    /// (and with `full_check` F is strictly convex). Removes w from F.
+    bool face_kept_without_first(std::vector<std::uint32_t>& F, Vec2 pw, Vec2 after, Vec2 before,
+                                 bool full_check) const;
     /// Corner i of the polygon `verts` is a strict left turn.
     bool corners_convex_at(const std::vector<std::uint32_t>& verts, std::size_t i) const;
     /// Moves w (degree >= 3, reflex corner between in-edge `in` and out-edge `out` of its face) by

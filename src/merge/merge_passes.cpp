@@ -40,77 +40,27 @@ bool Merger::angle_kept(Vec2 op, Vec2 oq, Vec2 orr, Vec2 p, Vec2 q, Vec2 r) cons
 // Degree-2 vertices
 // ---------------------------------------------------------------------------------------------
 
+// The steps: whether w may go (straight, or a cut within the options), both faces kept without
+// w, the removal, and in a merge attempt the corners at a and b made strictly convex.
 bool Merger::try_remove_degree2(std::uint32_t w, bool full_check) {
-    if (degree_[w] != 2) return false;
-    const std::uint32_t e1 = vert_edge_[w];  // w→b in face A
-    if (e1 == kNoIndex) return false;
-    const std::uint32_t p1 = prev_[e1];      // a→w in face A
-    const std::uint32_t a = origin_[p1];
-    const std::uint32_t b = head(e1);
-    if (a == b) return false;
-    const std::uint32_t x2 = twin_[p1];      // w→a in face B
-    const std::uint32_t y2 = twin_[e1];      // b→w in face B
-    if ((x2 == kNoIndex) != (y2 == kNoIndex)) return false;
-    const Vec2 pa = pos_[a], pb = pos_[b], pw = pos_[w];
-    const double o = orient2d(pa, pw, pb);
-    const Vec2 d = pb - pa;
-    const double len2 = dot(d, d);
-    if (!(len2 > 0)) return false;
-    const double t = dot(pw - pa, d) / len2;
-    const bool between = t > 0 && t < 1;
-    const bool exact = (o == 0);
-    double dist = 0.0;
-    if (!exact) {
-        const double dist_line = std::fabs(cross(d, pw - pa)) / std::sqrt(len2);
-        const Vec2 da = pw - pa, db = pw - pb;
-        const double dist_seg =
-            between ? dist_line : std::sqrt(std::min(dot(da, da), dot(db, db)));
-        const bool constrained = constrained_[p1] || constrained_[e1];
-        if (constrained) {
-            // Keep graph edges where they are: only a rounding-level kink may go.
-            if (!(between && dist_line <= opt_.collinear_tolerance_px)) return false;
-        } else if (graph_vertex_[w] || !(dist_seg <= opt_.max_cut_distance_px)) {
-            // A free vertex (not on G) may be cut away at any distance from its chord up to the
-            // option (the authors' collapse has no bound): G does not move. Cutting as soon as a
-            // merge allows it, in pass 1 already, gives fewer faces than waiting for pass 2.
-            return false;
-        }
-        dist = dist_seg;
-    } else if (!between) {
-        return false;  // angle 0 or 2π: not a straight vertex (cannot happen in a valid mesh)
-    }
-    // Face A: w, b, ..., a. Face B: w, a, ..., b. Without w each must stay a strictly convex
-    // polygon, and the two corners that change (at a and b) must keep their angles.
+    Degree2Removal r;
+    if (!plan_degree2_removal(w, r)) return false;
     std::vector<std::uint32_t>& A = scratch_a_;
     std::vector<std::uint32_t>& B = scratch_b_;
-    face_vertices(e1, A);
+    // Face A: w, b, ..., a. Face B: w, a, ..., b. Without w each must stay a strictly convex
+    // polygon, and the two corners that change (at a and b) must keep their angles.
+    face_vertices(r.e1, A);
     if (A.size() < 4) return false;
-    if (x2 != kNoIndex) {
-        face_vertices(x2, B);
+    if (r.x2 != kNoIndex) {
+        face_vertices(r.x2, B);
         if (B.size() < 4) return false;
     }
-    if (!exact) {
-        {
-            const std::size_t n = A.size();  // A = [w, b, A2, ..., A(n-2), a]
-            if (!angle_kept(pw, pb, pos_[A[2]], pa, pb, pos_[A[2]])) return false;
-            if (!angle_kept(pos_[A[n - 2]], pa, pw, pos_[A[n - 2]], pa, pb)) return false;
-            A.erase(A.begin());
-            if (full_check && (!corners_convex_at(A, 0) || !corners_convex_at(A, A.size() - 1) ||
-                               !polygon_convex(A)))
-                return false;
-        }
-        if (x2 != kNoIndex) {
-            const std::size_t n = B.size();  // B = [w, a, B2, ..., B(n-2), b]
-            if (!angle_kept(pw, pa, pos_[B[2]], pb, pa, pos_[B[2]])) return false;
-            if (!angle_kept(pos_[B[n - 2]], pb, pw, pos_[B[n - 2]], pb, pa)) return false;
-            B.erase(B.begin());
-            if (full_check && (!corners_convex_at(B, 0) || !corners_convex_at(B, B.size() - 1) ||
-                               !polygon_convex(B)))
-                return false;
-        }
+    if (!r.exact) {
+        if (!face_kept_without_first(A, r.pw, r.pb, r.pa, full_check)) return false;
+        if (r.x2 != kNoIndex && !face_kept_without_first(B, r.pw, r.pa, r.pb, full_check)) return false;
     }
-    remove_vertex(w, p1, e1);
-    if (!exact && !full_check) {
+    remove_vertex(w, r.p1, r.e1);
+    if (!r.exact && !full_check) {
         // Inside a journaled merge attempt (the caller rolls back on false): the corners at a and
         // b must be strictly convex in both faces. One of them may be straight only up to
         // rounding itself (a chain of Steiner points on one graph segment); a rounding-sized
@@ -120,14 +70,63 @@ bool Merger::try_remove_degree2(std::uint32_t w, bool full_check) {
             if (orient2d(pos_[origin_[in]], pos_[q], pos_[head(out)]) > 0) return true;
             return degree_[q] >= 3 && try_move(q, in, out, false);
         };
-        if (!corner_ok(prev_[p1], p1) || !corner_ok(p1, next_[p1])) return false;
-        if (y2 != kNoIndex && (!corner_ok(prev_[y2], y2) || !corner_ok(y2, next_[y2]))) return false;
+        if (!corner_ok(prev_[r.p1], r.p1) || !corner_ok(r.p1, next_[r.p1])) return false;
+        if (r.y2 != kNoIndex && (!corner_ok(prev_[r.y2], r.y2) || !corner_ok(r.y2, next_[r.y2]))) return false;
     }
-    if (!exact) {
+    if (!r.exact) {
         ++pending_cuts_;
-        pending_max_cut_ = std::max(pending_max_cut_, dist);
+        pending_max_cut_ = std::max(pending_max_cut_, r.dist);
     }
     return true;
+}
+
+bool Merger::plan_degree2_removal(std::uint32_t w, Degree2Removal& r) const {
+    if (degree_[w] != 2) return false;
+    r.e1 = vert_edge_[w];  // w→b in face A
+    if (r.e1 == kNoIndex) return false;
+    r.p1 = prev_[r.e1];  // a→w in face A
+    const std::uint32_t a = origin_[r.p1];
+    const std::uint32_t b = head(r.e1);
+    if (a == b) return false;
+    r.x2 = twin_[r.p1];  // w→a in face B
+    r.y2 = twin_[r.e1];  // b→w in face B
+    if ((r.x2 == kNoIndex) != (r.y2 == kNoIndex)) return false;
+    r.pa = pos_[a];
+    r.pb = pos_[b];
+    r.pw = pos_[w];
+    const Vec2 pa = r.pa, pb = r.pb, pw = r.pw;
+    const double o = orient2d(pa, pw, pb);
+    const Vec2 d = pb - pa;
+    const double len2 = dot(d, d);
+    if (!(len2 > 0)) return false;
+    const double t = dot(pw - pa, d) / len2;
+    const bool between = t > 0 && t < 1;
+    r.exact = (o == 0);
+    if (r.exact) return between;  // else angle 0 or 2π: not a straight vertex (cannot happen in a valid mesh)
+    const double dist_line = std::fabs(cross(d, pw - pa)) / std::sqrt(len2);
+    const Vec2 da = pw - pa, db = pw - pb;
+    const double dist_seg = between ? dist_line : std::sqrt(std::min(dot(da, da), dot(db, db)));
+    const bool constrained = constrained_[r.p1] || constrained_[r.e1];
+    if (constrained) {
+        // Keep graph edges where they are: only a rounding-level kink may go.
+        if (!(between && dist_line <= opt_.collinear_tolerance_px)) return false;
+    } else if (graph_vertex_[w] || !(dist_seg <= opt_.max_cut_distance_px)) {
+        // A free vertex (not on G) may be cut away at any distance from its chord up to the
+        // option (the authors' collapse has no bound): G does not move. Cutting as soon as a
+        // merge allows it, in pass 1 already, gives fewer faces than waiting for pass 2.
+        return false;
+    }
+    r.dist = dist_seg;
+    return true;
+}
+
+bool Merger::face_kept_without_first(std::vector<std::uint32_t>& F, Vec2 pw, Vec2 after, Vec2 before,
+                                     bool full_check) const {
+    const std::size_t n = F.size();  // F = [w, after, F2, ..., F(n-2), before]
+    if (!angle_kept(pw, after, pos_[F[2]], before, after, pos_[F[2]])) return false;
+    if (!angle_kept(pos_[F[n - 2]], before, pw, pos_[F[n - 2]], before, after)) return false;
+    F.erase(F.begin());
+    return !full_check || (corners_convex_at(F, 0) && corners_convex_at(F, F.size() - 1) && polygon_convex(F));
 }
 
 // ---------------------------------------------------------------------------------------------
