@@ -285,6 +285,8 @@ void Inserter::plan_ends(Attempt& at) {
         plan[1] = EndPlan{};
 }
 
+// The steps: S' from the planned ends (a too short S' drops a plan), the ends' angles on S',
+// the edges meeting S' at a junction (their far ends clear of S').
 bool Inserter::place(Attempt& at) {
     EndPlan* plan = at.plan;
     at.P0 = plan[0].kind != EndKind::none ? plan[0].point : at.A;
@@ -298,6 +300,12 @@ bool Inserter::place(Attempt& at) {
     // Where the input segment's own ends lie on S' (an extension reaches beyond them).
     at.s_orig0 = plan[0].kind == EndKind::tee || plan[0].kind == EndKind::ell ? dot(at.A - at.P0, at.u) : 0.0;
     at.s_orig1 = plan[1].kind == EndKind::tee || plan[1].kind == EndKind::ell ? dot(at.B - at.P0, at.u) : at.L;
+    if (revoke_ends_at_small_angles(at)) return false;
+    return !exclude_junction_edges(at);
+}
+
+bool Inserter::revoke_ends_at_small_angles(Attempt& at) {
+    EndPlan* plan = at.plan;
     // The ends' angles, now on S' (the other end may have turned S).
     bool changed = false;
     for (int k = 0; k < 2; ++k) {
@@ -320,9 +328,13 @@ bool Inserter::place(Attempt& at) {
             changed = true;
         }
     }
-    if (changed) return false;
+    return changed;
+}
 
+bool Inserter::exclude_junction_edges(Attempt& at) {
+    EndPlan* plan = at.plan;
     // Edges that meet S' at a planned junction are not cuts; their far ends must stay clear.
+    bool changed = false;
     at.excl_edges.clear();
     at.exempt.clear();
     for (int k = 0; k < 2; ++k) {
@@ -349,7 +361,7 @@ bool Inserter::place(Attempt& at) {
             }
         }
     }
-    return !changed;
+    return changed;
 }
 
 void Inserter::find_reverse_tees(Attempt& at) {
@@ -452,8 +464,16 @@ void Inserter::find_crossings_and_cuts(Attempt& at) {
     });
 }
 
+// The steps: crowded events turned into cuts (or refused), the ends revoked that the cuts
+// reach, the pieces between the cuts, the ends revoked whose piece is tiny.
 bool Inserter::settle(Attempt& at) {
-    EndPlan* plan = at.plan;
+    if (!cut_crowded_events(at)) return false;
+    if (revoke_ends_in_cuts(at)) return false;
+    collect_pieces(at);
+    return !revoke_ends_on_tiny_pieces(at);
+}
+
+bool Inserter::cut_crowded_events(Attempt& at) {
     // Events too near a cut or each other: crossings become cuts (within delta of their edge),
     // reverse T are refused (and the attempt redone without them). All in one sweep, repeated
     // only while new cuts appear (a new cut can crowd an event before it); one conversion per
@@ -484,7 +504,11 @@ bool Inserter::settle(Attempt& at) {
         }
         if (refused) return false;
     }
+    return true;
+}
 
+bool Inserter::revoke_ends_in_cuts(Attempt& at) {
+    EndPlan* plan = at.plan;
     // A planned end inside a cut (or with a cut across its extension) is revoked.
     bool changed = false;
     for (const Interval& x : at.bad) {
@@ -505,8 +529,10 @@ bool Inserter::settle(Attempt& at) {
             plan[k] = EndPlan{};
             changed = true;
         }
-    if (changed) return false;
+    return changed;
+}
 
+void Inserter::collect_pieces(Attempt& at) {
     // Pieces: the complement of the cuts; Interval::grow holds the widening of the cuts on
     // either side (max), for the drop rule.
     at.pieces.clear();
@@ -518,7 +544,12 @@ bool Inserter::settle(Attempt& at) {
         left_grow = x.grow;
     }
     if (cursor < at.L) at.pieces.push_back({cursor, at.L, left_grow});
+}
+
+bool Inserter::revoke_ends_on_tiny_pieces(Attempt& at) {
+    EndPlan* plan = at.plan;
     // An attached piece must not be tiny (a needless short edge at a junction).
+    bool changed = false;
     for (const Interval& pc : at.pieces) {
         if (pc.lo == 0.0 && plan[0].kind != EndKind::none && pc.hi - pc.lo < delta_) {
             plan[0] = EndPlan{};
@@ -529,7 +560,7 @@ bool Inserter::settle(Attempt& at) {
             changed = true;
         }
     }
-    return !changed;
+    return changed;
 }
 
 std::uint32_t Inserter::commit_end(const EndPlan& p, PslgReport& report) {

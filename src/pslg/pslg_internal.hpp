@@ -159,9 +159,15 @@ public:
 private:
     void plan_ends(Attempt& at);
     bool place(Attempt& at);  ///< false: a plan was revoked, try again
+    bool revoke_ends_at_small_angles(Attempt& at);  ///< true: a plan was revoked
+    bool exclude_junction_edges(Attempt& at);       ///< true: a plan was revoked (far end near S')
     void find_reverse_tees(Attempt& at);
     void find_crossings_and_cuts(Attempt& at);
     bool settle(Attempt& at);  ///< false: a plan or reverse T was revoked, try again
+    bool cut_crowded_events(Attempt& at);         ///< false: a reverse T was refused
+    bool revoke_ends_in_cuts(Attempt& at);        ///< true: a plan was revoked
+    void collect_pieces(Attempt& at);             ///< the complement of the cuts
+    bool revoke_ends_on_tiny_pieces(Attempt& at); ///< true: a plan was revoked
     std::uint32_t commit_end(const EndPlan& p, PslgReport& report);
     void commit(const Attempt& at, PslgReport& report);
     std::uint32_t add_vertex(Vec2 p);
