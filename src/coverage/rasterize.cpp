@@ -137,28 +137,13 @@ void sort_records(Scratch& scratch, std::int64_t stride, std::size_t rows) {
     }
 }
 
-}  // namespace
-
-void rasterize_polygon(const Vec2* pts, std::size_t n, Scratch& scratch, std::vector<Cell>& cells,
-                       std::vector<Run>& runs) {
-    if (n < 3) return;
-    double xmin = pts[0].x, xmax = pts[0].x, ymin = pts[0].y, ymax = pts[0].y;
-    for (std::size_t i = 1; i < n; ++i) {
-        xmin = std::min(xmin, pts[i].x);
-        xmax = std::max(xmax, pts[i].x);
-        ymin = std::min(ymin, pts[i].y);
-        ymax = std::max(ymax, pts[i].y);
-    }
-    const double ox = std::floor(xmin);
-    const double oy = std::floor(ymin);
-    const std::int64_t ncols = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(xmax - ox)));
-    Accumulator acc{&scratch.records, ncols + 2};
-    scratch.records.clear();
-
+// Books the pieces of every non-horizontal edge of the polygon (translated by (ox, oy)) row by
+// row into `acc`; horizontal edges bound no area in a row sweep.
+void book_edge_pieces(const Vec2* pts, std::size_t n, double ox, double oy, Accumulator& acc) {
     for (std::size_t i = 0; i < n; ++i) {
         const Vec2 a{pts[i].x - ox, pts[i].y - oy};
         const Vec2 b{pts[(i + 1) % n].x - ox, pts[(i + 1) % n].y - oy};
-        if (a.y == b.y) continue;  // horizontal edges bound no area in a row sweep
+        if (a.y == b.y) continue;
         const bool down = a.y < b.y;
         const Vec2 p = down ? a : b;
         const Vec2 q = down ? b : a;
@@ -176,46 +161,71 @@ void rasterize_polygon(const Vec2* pts, std::size_t n, Scratch& scratch, std::ve
             add_row_piece(acc, p, q, sign, static_cast<std::int64_t>(r), x0, y0, x1, y1);
         }
     }
+}
 
+// The records of one row, rec[i..] (sorted by key = row * stride + stored column), swept left
+// to right with the running cover: boundary cells to `cells`, whole interior cells to `runs`
+// (global row gy; gx0 is the global x of stored column 0). Returns the index after the row.
+std::size_t sweep_row(const std::vector<Record>& rec, std::size_t i, std::int64_t stride, std::int32_t gx0,
+                      std::int32_t gy, std::vector<Cell>& cells, std::vector<Run>& runs) {
+    const std::int64_t row = rec[i].key / stride;
+    double cover_sum = 0.0;
+    std::int64_t next = 0;
+    while (i < rec.size() && rec[i].key / stride == row) {
+        const std::int64_t k = rec[i].key % stride;
+        double area = 0.0, cover = 0.0;
+        for (; i < rec.size() && rec[i].key == row * stride + k; ++i) {
+            area += rec[i].area;
+            cover += rec[i].cover;
+        }
+        // Cells no edge piece enters are inside the polygon for the fraction −cover_sum of
+        // the row's height: a whole run when that is an integer, else cells cut only by a
+        // horizontal edge (which books nothing), each with the area −cover_sum.
+        const std::int32_t winding = -static_cast<std::int32_t>(std::nearbyint(cover_sum));
+        if (near_integer(cover_sum)) {
+            add_run(runs, gy, gx0 + static_cast<std::int32_t>(next), gx0 + static_cast<std::int32_t>(k), winding);
+        } else if (std::fabs(cover_sum) > kNegligibleArea) {
+            for (std::int64_t g = next; g < k; ++g) cells.push_back({gx0 + static_cast<std::int32_t>(g), gy, -cover_sum});
+        }
+        const std::int32_t gx = gx0 + static_cast<std::int32_t>(k);
+        if (area == 0.0 && near_integer(cover_sum)) {
+            add_run(runs, gy, gx, gx + 1, winding);
+        } else {
+            const double v = -(cover_sum + area);
+            if (std::fabs(v) > kNegligibleArea) cells.push_back({gx, gy, v});
+        }
+        cover_sum += cover;
+        next = k + 1;
+    }
+    return i;
+}
+
+}  // namespace
+
+// The steps: the bounding box and its integer corner, the edge pieces booked per row, the
+// records sorted by row and column, each row swept.
+void rasterize_polygon(const Vec2* pts, std::size_t n, Scratch& scratch, std::vector<Cell>& cells,
+                       std::vector<Run>& runs) {
+    if (n < 3) return;
+    double xmin = pts[0].x, xmax = pts[0].x, ymin = pts[0].y, ymax = pts[0].y;
+    for (std::size_t i = 1; i < n; ++i) {
+        xmin = std::min(xmin, pts[i].x);
+        xmax = std::max(xmax, pts[i].x);
+        ymin = std::min(ymin, pts[i].y);
+        ymax = std::max(ymax, pts[i].y);
+    }
+    const double ox = std::floor(xmin);
+    const double oy = std::floor(ymin);
+    const std::int64_t ncols = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(xmax - ox)));
+    Accumulator acc{&scratch.records, ncols + 2};
+    scratch.records.clear();
+    book_edge_pieces(pts, n, ox, oy, acc);
     sort_records(scratch, acc.stride, static_cast<std::size_t>(std::ceil(ymax - oy)) + 1);
     const std::vector<Record>& rec = scratch.sorted;
-
-    const std::int64_t stride = acc.stride;
     const std::int32_t gx0 = static_cast<std::int32_t>(ox) - 1;  // global x of stored column 0
-    std::size_t i = 0;
-    while (i < rec.size()) {
-        const std::int64_t row = rec[i].key / stride;
-        const std::int32_t gy = static_cast<std::int32_t>(oy) + static_cast<std::int32_t>(row);
-        double cover_sum = 0.0;
-        std::int64_t next = 0;
-        while (i < rec.size() && rec[i].key / stride == row) {
-            const std::int64_t k = rec[i].key % stride;
-            double area = 0.0, cover = 0.0;
-            for (; i < rec.size() && rec[i].key == row * stride + k; ++i) {
-                area += rec[i].area;
-                cover += rec[i].cover;
-            }
-            // Cells no edge piece enters are inside the polygon for the fraction −cover_sum of
-            // the row's height: a whole run when that is an integer, else cells cut only by a
-            // horizontal edge (which books nothing), each with the area −cover_sum.
-            const std::int32_t winding = -static_cast<std::int32_t>(std::nearbyint(cover_sum));
-            if (near_integer(cover_sum)) {
-                add_run(runs, gy, gx0 + static_cast<std::int32_t>(next),
-                        gx0 + static_cast<std::int32_t>(k), winding);
-            } else if (std::fabs(cover_sum) > kNegligibleArea) {
-                for (std::int64_t g = next; g < k; ++g)
-                    cells.push_back({gx0 + static_cast<std::int32_t>(g), gy, -cover_sum});
-            }
-            const std::int32_t gx = gx0 + static_cast<std::int32_t>(k);
-            if (area == 0.0 && near_integer(cover_sum)) {
-                add_run(runs, gy, gx, gx + 1, winding);
-            } else {
-                const double v = -(cover_sum + area);
-                if (std::fabs(v) > kNegligibleArea) cells.push_back({gx, gy, v});
-            }
-            cover_sum += cover;
-            next = k + 1;
-        }
+    for (std::size_t i = 0; i < rec.size();) {
+        const std::int32_t gy = static_cast<std::int32_t>(oy) + static_cast<std::int32_t>(rec[i].key / acc.stride);
+        i = sweep_row(rec, i, acc.stride, gx0, gy, cells, runs);
     }
 }
 
