@@ -56,7 +56,11 @@ Location Work::locate(Vec2 p, std::uint32_t start, bool stop_at_constraints) {
         }
         return result;
     }
-    // Fallback (never seen in practice): scan every real triangle.
+    return locate_by_scan(p);  // fallback, never seen in practice
+}
+
+Location Work::locate_by_scan(Vec2 p) const {
+    Location result;
     for (std::uint32_t s = 0; s < tri.size(); ++s) {
         if (is_ghost(s)) continue;
         int zeros = 0, zero_edges[3] = {-1, -1, -1};

@@ -65,6 +65,8 @@ struct Work {
     /// Walk from `start` (a real triangle) to p. With `stop_at_constraints`, never crosses a
     /// constrained edge or the boundary: returns `blocked` with that edge instead.
     Location locate(Vec2 p, std::uint32_t start, bool stop_at_constraints);
+    /// locate's fallback when the walk exceeds its step bound: every real triangle tested.
+    Location locate_by_scan(Vec2 p) const;
     /// Inserts vertex v (already in `points`) inside triangle t (a ghost when outside the hull),
     /// then restores the (constrained) Delaunay property by flips.
     void insert_in_triangle(std::uint32_t t, std::uint32_t v);
