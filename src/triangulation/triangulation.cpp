@@ -93,6 +93,8 @@ struct Builder {
     Status walk_crossed_edges(const SegmentPiece& s, SegmentWalk& walk);
     Status flip_crossed_edges(const SegmentPiece& s, std::uint32_t end);
     Status split_at_crossing(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob, std::uint32_t t, int edge);
+    void requeue_split_halves(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob, std::uint32_t c,
+                              std::uint32_t d, std::uint32_t x);
     void restore_delaunay();
 };
 
@@ -129,25 +131,32 @@ Status Builder::insert_point(std::uint32_t v, std::uint32_t start, std::uint32_t
 
 void Builder::restore_delaunay() { w.restore_delaunay(new_edges); }
 
-Status Builder::split_at_crossing(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob, std::uint32_t t, int edge) {
-    const std::uint32_t c = w.tri[t][next3(edge)], d = w.tri[t][prev3(edge)];
-    if (report->crossing_vertices >= max_crossings)
-        return Status::error(StatusCode::limit_exceeded, "triangulate: more than " + std::to_string(max_crossings) +
-                                                             " segment crossings (TriangulateOptions::max_crossing_vertices)");
-    // The intersection of lines ab and cd (a rounded construction; the exact predicates then
-    // place it in the mesh wherever it really falls).
-    const Vec2 pa = w.points[a], pb = w.points[b], pc = w.points[c], pd = w.points[d];
+// The intersection of lines ab and cd (a rounded construction; the exact predicates then
+// place it in the mesh wherever it really falls), kept inside the bounding box of both
+// segments (rounding can push it out).
+Vec2 crossing_point(Vec2 pa, Vec2 pb, Vec2 pc, Vec2 pd) {
     const Vec2 r = pb - pa, s = pd - pc;
     const double den = cross(r, s);
     double u = den != 0.0 ? cross(pc - pa, s) / den : 0.5;
     if (!(u > 0.0)) u = 0.0;
     if (!(u < 1.0)) u = 1.0;
     Vec2 x = pa + u * r;
-    // Keep the point inside the bounding box of both segments (rounding can push it out).
     x.x = std::min(std::max(x.x, std::max(std::min(pa.x, pb.x), std::min(pc.x, pd.x))),
                    std::min(std::max(pa.x, pb.x), std::max(pc.x, pd.x)));
     x.y = std::min(std::max(x.y, std::max(std::min(pa.y, pb.y), std::min(pc.y, pd.y))),
                    std::min(std::max(pa.y, pb.y), std::max(pc.y, pd.y)));
+    return x;
+}
+
+// The constrained edge c-d of triangle t (edge `edge`) crosses piece a-b (of input segment
+// oa-ob): both are split at their crossing point (snapped to an endpoint within snap_distance,
+// else a new `crossing` vertex), and the four halves are queued.
+Status Builder::split_at_crossing(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob, std::uint32_t t, int edge) {
+    const std::uint32_t c = w.tri[t][next3(edge)], d = w.tri[t][prev3(edge)];
+    if (report->crossing_vertices >= max_crossings)
+        return Status::error(StatusCode::limit_exceeded, "triangulate: more than " + std::to_string(max_crossings) +
+                                                             " segment crossings (TriangulateOptions::max_crossing_vertices)");
+    const Vec2 x = crossing_point(w.points[a], w.points[b], w.points[c], w.points[d]);
     // Snap to an endpoint within snap_distance: without it, nearly concurrent segments can make
     // an endless cascade of crossing vertices one ulp apart (each rounded crossing point makes a
     // new, slightly different crossing with the next segment).
@@ -164,13 +173,7 @@ Status Builder::split_at_crossing(std::uint32_t a, std::uint32_t b, std::uint32_
     w.set_constrained(t, edge, false);
     if (snap != kNoIndex) {
         ++report->snapped_crossings;
-        new_edges.clear();
-        new_edges.push_back({c, d});
-        restore_delaunay();
-        pending.push_back({a, snap, oa, ob});
-        pending.push_back({snap, b, oa, ob});
-        pending.push_back({snap, d, c, d});
-        pending.push_back({c, snap, c, d});
+        requeue_split_halves(a, b, oa, ob, c, d, snap);
         return Status::success();
     }
     const std::uint32_t v = static_cast<std::uint32_t>(w.points.size());
@@ -188,15 +191,22 @@ Status Builder::split_at_crossing(std::uint32_t a, std::uint32_t b, std::uint32_
         ++report->crossing_vertices;
     }
     // The unmarked edge c-d may survive (when x rounded onto another vertex) without having
-    // been tested: restore the Delaunay property around it.
+    // been tested: requeue_split_halves restores the Delaunay property around it.
+    requeue_split_halves(a, b, oa, ob, c, d, used);
+    return Status::success();
+}
+
+// After splitting piece a-b (of oa-ob) and the unmarked edge c-d at vertex x: Delaunay restored
+// around c-d, and the four halves queued.
+void Builder::requeue_split_halves(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob, std::uint32_t c,
+                                   std::uint32_t d, std::uint32_t x) {
     new_edges.clear();
     new_edges.push_back({c, d});
     restore_delaunay();
-    pending.push_back({a, used, oa, ob});
-    pending.push_back({used, b, oa, ob});
-    pending.push_back({used, d, c, d});
-    pending.push_back({c, used, c, d});
-    return Status::success();
+    pending.push_back({a, x, oa, ob});
+    pending.push_back({x, b, oa, ob});
+    pending.push_back({x, d, c, d});
+    pending.push_back({c, x, c, d});
 }
 
 // Step 3 for one piece: an existing edge is constrained; a vertex on the open piece splits it;
