@@ -79,28 +79,29 @@ bool clip_or_ignore(Vec2& a, Vec2& b, int width, int height, const PslgOptions& 
 
 }  // namespace pslg_detail
 
-Status build_pslg_corner_frame(const std::vector<SegmentEnds>& segments, int width, int height,
-                               const PslgOptions& options, Pslg& graph, PslgReport& report) {
-    graph = Pslg{};
-    report = PslgReport{};
-    report.input_segments = segments.size();
-    Status st = check_inputs(segments.size(), width, height, options);
-    if (!st) return st;
+namespace {
+
+Status check_segment_ends(const std::vector<SegmentEnds>& segments) {
     for (std::size_t i = 0; i < segments.size(); ++i) {
         const SegmentEnds& s = segments[i];
         if (!std::isfinite(s[0].x) || !std::isfinite(s[0].y) || !std::isfinite(s[1].x) || !std::isfinite(s[1].y))
             return Status::error(StatusCode::invalid_argument,
                                  "segment " + std::to_string(i) + " has a non-finite endpoint");
     }
+    return Status::success();
+}
 
-    // Clip, then order longest first (index tie-break): long segments are the reliable image
-    // structure, and short ones then attach to them rather than the other way round.
-    struct Item {
-        Vec2 a, b;
-        double len;
-        std::uint32_t index;
-    };
-    std::vector<Item> items;
+struct ClippedSegment {
+    Vec2 a, b;
+    double len;
+    std::uint32_t index;
+};
+
+// Clip, then order longest first (index tie-break): long segments are the reliable image
+// structure, and short ones then attach to them rather than the other way round.
+std::vector<ClippedSegment> clip_longest_first(const std::vector<SegmentEnds>& segments, int width, int height,
+                                               const PslgOptions& options, PslgReport& report) {
+    std::vector<ClippedSegment> items;
     items.reserve(segments.size());
     for (std::size_t i = 0; i < segments.size(); ++i) {
         Vec2 a = segments[i][0];
@@ -111,11 +112,27 @@ Status build_pslg_corner_frame(const std::vector<SegmentEnds>& segments, int wid
         }
         items.push_back({a, b, length(b - a), static_cast<std::uint32_t>(i)});
     }
-    std::sort(items.begin(), items.end(), [](const Item& x, const Item& y) {
+    std::sort(items.begin(), items.end(), [](const ClippedSegment& x, const ClippedSegment& y) {
         if (x.len != y.len) return x.len > y.len;
         return x.index < y.index;
     });
+    return items;
+}
 
+}  // namespace
+
+// The steps: check, clip and order longest first, insert one by one within the work budget,
+// output G, the distance report.
+Status build_pslg_corner_frame(const std::vector<SegmentEnds>& segments, int width, int height,
+                               const PslgOptions& options, Pslg& graph, PslgReport& report) {
+    graph = Pslg{};
+    report = PslgReport{};
+    report.input_segments = segments.size();
+    Status st = check_inputs(segments.size(), width, height, options);
+    if (!st) return st;
+    st = check_segment_ends(segments);
+    if (!st) return st;
+    const std::vector<ClippedSegment> items = clip_longest_first(segments, width, height, options, report);
     Inserter ins(width, height, options, items.size());
     const std::uint64_t budget =
         options.max_work > 0 ? options.max_work : 200u * (static_cast<std::uint64_t>(segments.size()) + 64u);
