@@ -60,6 +60,32 @@ TEST_CASE("triangulate leaves mesh empty on error", "[error_outputs]") {
     CHECK(mesh.input_index.empty());
 }
 
+TEST_CASE("triangulate leaves mesh empty when a step after the input check fails", "[error_outputs]") {
+    // Fails in the Delaunay step (all vertices collinear), after the merge of duplicates has
+    // mapped the vertices, and in the last step (a hole eats every triangle).
+    ccm::Pslg collinear;
+    collinear.vertices = {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {1, 1}};
+    ccm::Pslg eaten = square_graph();
+    eaten.holes = {{4, 4}};
+    ccm::TriangulateOptions enclosed;
+    enclosed.domain = ccm::TriangulateDomain::enclosed_by_segments;
+    const struct {
+        const ccm::Pslg* graph;
+        ccm::TriangulateOptions options;
+    } cases[] = {{&collinear, {}}, {&eaten, enclosed}};
+    for (const auto& c : cases) {
+        ccm::TriMesh mesh = square_mesh();
+        ccm::TriangulateReport report;
+        REQUIRE(ccm::triangulate(*c.graph, c.options, mesh, report).code == ccm::StatusCode::invalid_argument);
+        CHECK(mesh.vertices.empty());
+        CHECK(mesh.triangles.empty());
+        CHECK(mesh.neighbours.empty());
+        CHECK(mesh.constrained.empty());
+        CHECK(mesh.kind.empty());
+        CHECK(mesh.input_index.empty());
+    }
+}
+
 TEST_CASE("refine leaves its mesh unchanged and its report empty on error", "[error_outputs]") {
     const ccm::TriMesh before = square_mesh();
     ccm::TriMesh mesh = before;
