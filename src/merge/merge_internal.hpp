@@ -79,6 +79,17 @@ public:
     void set_target(std::size_t target) { opt_.target_faces = target; }
 
 private:
+    // --- build() steps ----------------------------------------------------------------------
+    /// One face per triangle: half-edges 3t..3t+2 linked in a cycle (bad index or orientation:
+    /// invalid_argument).
+    Status link_triangle_faces(const TriMesh& mesh);
+    /// The twin of each half-edge from the neighbour links; boundary and constrained flags.
+    Status link_twins(const TriMesh& mesh);
+    /// Twins must be mutual; a constrained flag on either side constrains both.
+    Status make_twins_symmetric();
+    /// Each vertex's degree and one out-half-edge.
+    void count_degrees(std::size_t nv);
+
     // --- topology helpers -------------------------------------------------------------------
     std::uint32_t head(std::uint32_t h) const { return origin_[next_[h]]; }
     bool target_reached() const { return opt_.target_faces != 0 && faces_ <= opt_.target_faces; }
@@ -129,6 +140,21 @@ private:
     /// Without `full_check` only the two changed corners of each face are tested (the caller
     /// tests the merged face as a whole; the other face loses a vertex of a convex polygon).
     bool try_remove_degree2(std::uint32_t w, bool full_check);
+    /// A degree-2 vertex w between a and b: its half-edges e1 (w→b) and p1 (a→w) in face A,
+    /// x2 (w→a) and y2 (b→w) in face B (kNoIndex on the border), whether it is exactly straight,
+    /// and else its distance to the chord a-b.
+    struct Degree2Removal {
+        std::uint32_t e1 = kNoIndex, p1 = kNoIndex, x2 = kNoIndex, y2 = kNoIndex;
+        Vec2 pa, pb, pw;
+        bool exact = false;
+        double dist = 0.0;
+    };
+    /// Whether w is a degree-2 vertex that may go: exactly straight, or cut within the options.
+    bool plan_degree2_removal(std::uint32_t w, Degree2Removal& r) const;
+    /// Face F = [w, after, ..., before] without w: the two changed corners keep their angles
+    /// (and with `full_check` F is strictly convex). Removes w from F.
+    bool face_kept_without_first(std::vector<std::uint32_t>& F, Vec2 pw, Vec2 after, Vec2 before,
+                                 bool full_check) const;
     /// Corner i of the polygon `verts` is a strict left turn.
     bool corners_convex_at(const std::vector<std::uint32_t>& verts, std::size_t i) const;
     /// Moves w (degree >= 3, reflex corner between in-edge `in` and out-edge `out` of its face) by
@@ -136,6 +162,38 @@ private:
     /// convex and its angles kept. Journaled. Returns false and changes nothing otherwise.
     /// Without `perturb_pass` only the rounding-sized nudge of a vertex on a graph edge is tried.
     bool try_move(std::uint32_t w, std::uint32_t in, std::uint32_t out, bool perturb_pass);
+    /// A tentative move of w: the chord a-b of its reflex corner, how w may move (free, sliding
+    /// along an axis-parallel graph line, or nudged by rounding-sized steps) and how far.
+    struct MovePlan {
+        std::uint32_t a = 0, b = 0;
+        Vec2 pa, pb, pw, d;  // d = pb - pa
+        double len2 = 0.0;
+        double eps = 0.0;
+        bool nudge = false;
+        Vec2 slide{0.0, 0.0};  // the sliding direction when ncons == 2
+        int ncons = 0;         // constrained edges at w
+    };
+    struct MoveCandidate {
+        double dist;
+        std::uint32_t order;  // tie-break: the order of generation
+        Vec2 p;
+    };
+    struct MoveCandidates {
+        static constexpr std::uint32_t kMax = 64;
+        MoveCandidate at[kMax];
+        std::uint32_t count = 0;
+    };
+    /// w's mobility for the corner between in-edge `in` and out-edge `out`; fills ring_move_
+    /// with w's out-edges. False when w may not move.
+    bool plan_move(std::uint32_t w, std::uint32_t in, std::uint32_t out, bool perturb_pass, MovePlan& plan);
+    /// The nudge's positions: rounding-sized steps off the chord, to its convex side.
+    void nudge_candidates(const MovePlan& plan, MoveCandidates& cands) const;
+    /// The positions of a free or sliding move: onto the chord or onto the lines to w's other
+    /// neighbours (ring_move_), each a little beyond; at most plan.eps away.
+    void move_candidates(const MovePlan& plan, MoveCandidates& cands) const;
+    /// Sorts the candidates nearest first and moves w (journaled) to the first one with the
+    /// corner strictly convex and every face around w accepted by faces_ok_around.
+    bool accept_first_move(std::uint32_t w, const MovePlan& plan, MoveCandidates& cands);
     /// Checks every face around w with w at its current position against `old_w` (its position
     /// before a tentative move): corners at w and its neighbours strictly convex, angles kept,
     /// and each face convex as a whole except the one holding `merged_edge` (the merge in
@@ -150,6 +208,26 @@ private:
     bool try_merge(std::uint32_t h, bool perturb_pass);
     /// Replaces the three faces around free degree-3 vertex w by one or two convex faces.
     bool try_split_star(std::uint32_t w);
+    /// How try_split_star re-partitions P: P's reflex corners (at most 3), and whether P splits
+    /// by the chord P[i]-P[j] (i < j) or is convex itself.
+    struct StarSplit {
+        std::size_t reflex[3] = {0, 0, 0};
+        int reflex_count = 0;
+        bool chord = false;
+        std::size_t i = 0, j = 0;
+    };
+    /// The ring of w's three out-edges (ring_move_, closed and unconstrained), the boundary
+    /// half-edges B of the union P of its faces (scratch_out_) and P's vertices (scratch_a_);
+    /// false when there is no such ring or P repeats a vertex.
+    bool collect_star_boundary(std::uint32_t w);
+    /// P convex, or the best chord with both parts convex and the angle bound kept; false if none.
+    bool plan_star_split(const std::vector<std::uint32_t>& P, StarSplit& plan);
+    /// The chord resolving every reflex corner of P whose four new corners are strictly convex
+    /// and keep the bound, with the largest smallest new angle; false if none.
+    bool find_star_chord(const std::vector<std::uint32_t>& P, StarSplit& plan) const;
+    /// The surgery: the spokes and w die, B's half-edges link into P (or its two parts).
+    void split_star(std::uint32_t w, const std::vector<std::uint32_t>& ring, const std::vector<std::uint32_t>& B,
+                    const std::vector<std::uint32_t>& P, const StarSplit& plan);
 
     // --- error objective state --------------------------------------------------------------
     struct CutRecord {

@@ -54,6 +54,23 @@ std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y) {
     return d;
 }
 
+// One piece a-b of the input segment oa-ob being inserted (crossing points are rounded, so a
+// piece may be a hair off its input segment's line).
+struct SegmentPiece {
+    std::uint32_t a, b, oa, ob;
+    Vec2 pa, pb, poa, pob;
+    bool is_piece;  // a-b is not the whole input segment
+};
+
+// Where the walk along a piece starts (triangle and the index of a in it), where it ends (b, or
+// a vertex on the piece), and whether it split the piece at a crossed constrained edge instead.
+struct SegmentWalk {
+    std::uint32_t start = kNoIndex;
+    int start_k = -1;
+    std::uint32_t end = kNoIndex;
+    bool split = false;
+};
+
 struct Builder {
     Work w;
     std::vector<VertexKind> kind;
@@ -70,7 +87,14 @@ struct Builder {
     Status insert_point(std::uint32_t v, std::uint32_t start, std::uint32_t& used_vertex);
     std::uint32_t real_triangle_at(std::uint32_t v);
     Status insert_segment(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob);
+    bool on_segment_line(const SegmentPiece& s, std::uint32_t q, double o_piece) const;
+    bool queue_crosses(std::uint32_t from, std::uint32_t q) const;
+    bool split_at_vertex_by_start(const SegmentPiece& s, SegmentWalk& walk);
+    Status walk_crossed_edges(const SegmentPiece& s, SegmentWalk& walk);
+    Status flip_crossed_edges(const SegmentPiece& s, std::uint32_t end);
     Status split_at_crossing(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob, std::uint32_t t, int edge);
+    void requeue_split_halves(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob, std::uint32_t c,
+                              std::uint32_t d, std::uint32_t x);
     void restore_delaunay();
 };
 
@@ -107,25 +131,32 @@ Status Builder::insert_point(std::uint32_t v, std::uint32_t start, std::uint32_t
 
 void Builder::restore_delaunay() { w.restore_delaunay(new_edges); }
 
-Status Builder::split_at_crossing(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob, std::uint32_t t, int edge) {
-    const std::uint32_t c = w.tri[t][next3(edge)], d = w.tri[t][prev3(edge)];
-    if (report->crossing_vertices >= max_crossings)
-        return Status::error(StatusCode::limit_exceeded, "triangulate: more than " + std::to_string(max_crossings) +
-                                                             " segment crossings (TriangulateOptions::max_crossing_vertices)");
-    // The intersection of lines ab and cd (a rounded construction; the exact predicates then
-    // place it in the mesh wherever it really falls).
-    const Vec2 pa = w.points[a], pb = w.points[b], pc = w.points[c], pd = w.points[d];
+// The intersection of lines ab and cd (a rounded construction; the exact predicates then
+// place it in the mesh wherever it really falls), kept inside the bounding box of both
+// segments (rounding can push it out).
+Vec2 crossing_point(Vec2 pa, Vec2 pb, Vec2 pc, Vec2 pd) {
     const Vec2 r = pb - pa, s = pd - pc;
     const double den = cross(r, s);
     double u = den != 0.0 ? cross(pc - pa, s) / den : 0.5;
     if (!(u > 0.0)) u = 0.0;
     if (!(u < 1.0)) u = 1.0;
     Vec2 x = pa + u * r;
-    // Keep the point inside the bounding box of both segments (rounding can push it out).
     x.x = std::min(std::max(x.x, std::max(std::min(pa.x, pb.x), std::min(pc.x, pd.x))),
                    std::min(std::max(pa.x, pb.x), std::max(pc.x, pd.x)));
     x.y = std::min(std::max(x.y, std::max(std::min(pa.y, pb.y), std::min(pc.y, pd.y))),
                    std::min(std::max(pa.y, pb.y), std::max(pc.y, pd.y)));
+    return x;
+}
+
+// The constrained edge c-d of triangle t (edge `edge`) crosses piece a-b (of input segment
+// oa-ob): both are split at their crossing point (snapped to an endpoint within snap_distance,
+// else a new `crossing` vertex), and the four halves are queued.
+Status Builder::split_at_crossing(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob, std::uint32_t t, int edge) {
+    const std::uint32_t c = w.tri[t][next3(edge)], d = w.tri[t][prev3(edge)];
+    if (report->crossing_vertices >= max_crossings)
+        return Status::error(StatusCode::limit_exceeded, "triangulate: more than " + std::to_string(max_crossings) +
+                                                             " segment crossings (TriangulateOptions::max_crossing_vertices)");
+    const Vec2 x = crossing_point(w.points[a], w.points[b], w.points[c], w.points[d]);
     // Snap to an endpoint within snap_distance: without it, nearly concurrent segments can make
     // an endless cascade of crossing vertices one ulp apart (each rounded crossing point makes a
     // new, slightly different crossing with the next segment).
@@ -142,13 +173,7 @@ Status Builder::split_at_crossing(std::uint32_t a, std::uint32_t b, std::uint32_
     w.set_constrained(t, edge, false);
     if (snap != kNoIndex) {
         ++report->snapped_crossings;
-        new_edges.clear();
-        new_edges.push_back({c, d});
-        restore_delaunay();
-        pending.push_back({a, snap, oa, ob});
-        pending.push_back({snap, b, oa, ob});
-        pending.push_back({snap, d, c, d});
-        pending.push_back({c, snap, c, d});
+        requeue_split_halves(a, b, oa, ob, c, d, snap);
         return Status::success();
     }
     const std::uint32_t v = static_cast<std::uint32_t>(w.points.size());
@@ -166,17 +191,27 @@ Status Builder::split_at_crossing(std::uint32_t a, std::uint32_t b, std::uint32_
         ++report->crossing_vertices;
     }
     // The unmarked edge c-d may survive (when x rounded onto another vertex) without having
-    // been tested: restore the Delaunay property around it.
-    new_edges.clear();
-    new_edges.push_back({c, d});
-    restore_delaunay();
-    pending.push_back({a, used, oa, ob});
-    pending.push_back({used, b, oa, ob});
-    pending.push_back({used, d, c, d});
-    pending.push_back({c, used, c, d});
+    // been tested: requeue_split_halves restores the Delaunay property around it.
+    requeue_split_halves(a, b, oa, ob, c, d, used);
     return Status::success();
 }
 
+// After splitting piece a-b (of oa-ob) and the unmarked edge c-d at vertex x: Delaunay restored
+// around c-d, and the four halves queued.
+void Builder::requeue_split_halves(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob, std::uint32_t c,
+                                   std::uint32_t d, std::uint32_t x) {
+    new_edges.clear();
+    new_edges.push_back({c, d});
+    restore_delaunay();
+    pending.push_back({a, x, oa, ob});
+    pending.push_back({x, b, oa, ob});
+    pending.push_back({x, d, c, d});
+    pending.push_back({c, x, c, d});
+}
+
+// Step 3 for one piece: an existing edge is constrained; a vertex on the open piece splits it;
+// otherwise the walk collects the crossed edges (splitting at a constrained one) and the flips
+// clear them.
 Status Builder::insert_segment(std::uint32_t a, std::uint32_t b, std::uint32_t oa, std::uint32_t ob) {
     if (a == b) return Status::success();
     std::uint32_t t;
@@ -187,99 +222,119 @@ Status Builder::insert_segment(std::uint32_t a, std::uint32_t b, std::uint32_t o
         w.set_constrained(t, e, true);
         return Status::success();
     }
-    const Vec2 pa = w.points[a], pb = w.points[b];
-    // q is on the segment when exactly on the piece's line, or exactly on the input segment's
-    // line (when the piece starts or ends at a rounded crossing point).
-    const bool is_piece = oa != a || ob != b;
-    const Vec2 poa = w.points[oa], pob = w.points[ob];
-    auto on_line = [&](std::uint32_t q, double o_piece) {
-        return o_piece == 0 || (is_piece && q != oa && q != ob && orient2d(poa, pob, w.points[q]) == 0);
-    };
-    // Do all edges crossed so far strictly cross a-q? (Then a-q can replace a-b up to q.)
-    auto all_cross = [&](std::uint32_t from, std::uint32_t q) {
-        const Vec2 pf = w.points[from], pq = w.points[q];
-        for (const auto& e : queue) {
-            const Vec2 e0 = w.points[e[0]], e1 = w.points[e[1]];
-            const double s0 = orient2d(pf, pq, e0), s1 = orient2d(pf, pq, e1);
-            const double s2 = orient2d(e0, e1, pf), s3 = orient2d(e0, e1, pq);
-            if (!((s0 > 0 && s1 < 0) || (s0 < 0 && s1 > 0)) || !((s2 > 0 && s3 < 0) || (s2 < 0 && s3 > 0))) return false;
-        }
-        return true;
-    };
-    // Find the triangle at a whose corner contains the direction to b, or a vertex on the ray.
-    w.star(a, scratch_star);
-    std::uint32_t start = kNoIndex;
-    int start_k = -1;
-    for (std::uint32_t s : scratch_star) {
-        if (w.is_ghost(s)) continue;
-        const int ka = w.index_of(s, a);
-        const std::uint32_t u = w.tri[s][next3(ka)], v = w.tri[s][prev3(ka)];
-        const double ou = orient2d(pa, w.points[u], pb), ov = orient2d(pa, w.points[v], pb);
+    const SegmentPiece s{a, b, oa, ob, w.points[a], w.points[b], w.points[oa], w.points[ob], oa != a || ob != b};
+    SegmentWalk walk;
+    if (split_at_vertex_by_start(s, walk)) return Status::success();
+    if (walk.start == kNoIndex) return Status::error(StatusCode::internal_error, "triangulate: lost a segment's start");
+    const Status walked = walk_crossed_edges(s, walk);
+    if (!walked || walk.split) return walked;
+    return flip_crossed_edges(s, walk.end);
+}
+
+// q is on the segment when exactly on the piece's line, or exactly on the input segment's
+// line (when the piece starts or ends at a rounded crossing point).
+bool Builder::on_segment_line(const SegmentPiece& s, std::uint32_t q, double o_piece) const {
+    return o_piece == 0 || (s.is_piece && q != s.oa && q != s.ob && orient2d(s.poa, s.pob, w.points[q]) == 0);
+}
+
+// Do all edges crossed so far strictly cross from-q? (Then from-q can replace the piece up to q.)
+bool Builder::queue_crosses(std::uint32_t from, std::uint32_t q) const {
+    const Vec2 pf = w.points[from], pq = w.points[q];
+    for (const auto& e : queue) {
+        const Vec2 e0 = w.points[e[0]], e1 = w.points[e[1]];
+        const double s0 = orient2d(pf, pq, e0), s1 = orient2d(pf, pq, e1);
+        const double s2 = orient2d(e0, e1, pf), s3 = orient2d(e0, e1, pq);
+        if (!((s0 > 0 && s1 < 0) || (s0 < 0 && s1 > 0)) || !((s2 > 0 && s3 < 0) || (s2 < 0 && s3 > 0))) return false;
+    }
+    return true;
+}
+
+// Finds the triangle at a whose corner contains the direction to b (walk.start), or a vertex on
+// the open piece next to a: then the piece is split there (both halves pending) and it returns true.
+bool Builder::split_at_vertex_by_start(const SegmentPiece& s, SegmentWalk& walk) {
+    w.star(s.a, scratch_star);
+    for (std::uint32_t t : scratch_star) {
+        if (w.is_ghost(t)) continue;
+        const int ka = w.index_of(t, s.a);
+        const std::uint32_t u = w.tri[t][next3(ka)], v = w.tri[t][prev3(ka)];
+        const double ou = orient2d(s.pa, w.points[u], s.pb), ov = orient2d(s.pa, w.points[v], s.pb);
         for (std::uint32_t q : {u, v}) {
             const double o = q == u ? ou : ov;
             // Exact: the angles at a and at b of triangle a-q-b both acute (dot2d), i.e. q projects
             // inside the open segment, however long the segment is against q's distance to a or b.
-            if (on_line(q, o) && dot2d(w.points[q], pb, pa) > 0 && dot2d(w.points[q], pa, pb) > 0) {
+            if (on_segment_line(s, q, o) && dot2d(w.points[q], s.pb, s.pa) > 0 && dot2d(w.points[q], s.pa, s.pb) > 0) {
                 // q lies on the open segment ab (it is not b, or the edge would exist).
                 ++report->vertices_on_segments;
-                pending.push_back({q, b, oa, ob});
-                pending.push_back({a, q, oa, ob});
-                return Status::success();
+                pending.push_back({q, s.b, s.oa, s.ob});
+                pending.push_back({s.a, q, s.oa, s.ob});
+                return true;
             }
         }
         if (ou > 0 && ov < 0) {
-            start = s;
-            start_k = ka;
+            walk.start = t;
+            walk.start_k = ka;
         }
     }
-    if (start == kNoIndex) return Status::error(StatusCode::internal_error, "triangulate: lost a segment's start");
+    return false;
+}
 
-    // Walk to b, collecting the crossed edges (u right of a→b, v left).
+// Walks from walk.start towards b, collecting the crossed edges in `queue` (u right of a→b, v
+// left). Ends at b, or at a vertex on the segment (walk.end, the rest pending), or splits at a
+// crossed constrained edge (walk.split).
+Status Builder::walk_crossed_edges(const SegmentPiece& s, SegmentWalk& walk) {
     queue.clear();
-    std::uint32_t cur = start;
-    int edge = start_k;
-    std::uint32_t u = w.tri[cur][next3(start_k)], v = w.tri[cur][prev3(start_k)];
-    std::uint32_t end = b;
+    std::uint32_t cur = walk.start;
+    int edge = walk.start_k;
+    std::uint32_t u = w.tri[cur][next3(edge)], v = w.tri[cur][prev3(edge)];
+    walk.end = s.b;
     for (std::size_t guard = 0;; ++guard) {
         if (guard > w.tri.size()) return Status::error(StatusCode::internal_error, "triangulate: segment walk did not end");
-        if (w.con[cur][edge]) return split_at_crossing(a, b, oa, ob, cur, edge);
-        queue.push_back({u, v});
-        const std::uint32_t s = w.nbr[cur][edge];
-        if (s == kNoIndex || w.is_ghost(s))
-            return Status::error(StatusCode::internal_error, "triangulate: segment left the hull");
-        const int ks = w.opposite_index(s, u, v);
-        const std::uint32_t q = w.tri[s][ks];
-        if (q == b) break;
-        const double oq = orient2d(pa, pb, w.points[q]);
-        if (oq == 0 || (on_line(q, oq) && all_cross(a, q))) {
-            ++report->vertices_on_segments;
-            pending.push_back({q, b, oa, ob});
-            end = q;
-            break;
+        if (w.con[cur][edge]) {
+            walk.split = true;
+            return split_at_crossing(s.a, s.b, s.oa, s.ob, cur, edge);
         }
-        cur = s;
+        queue.push_back({u, v});
+        const std::uint32_t t = w.nbr[cur][edge];
+        if (t == kNoIndex || w.is_ghost(t)) return Status::error(StatusCode::internal_error, "triangulate: segment left the hull");
+        const int kt = w.opposite_index(t, u, v);
+        const std::uint32_t q = w.tri[t][kt];
+        if (q == s.b) return Status::success();
+        const double oq = orient2d(s.pa, s.pb, w.points[q]);
+        if (oq == 0 || (on_segment_line(s, q, oq) && queue_crosses(s.a, q))) {
+            ++report->vertices_on_segments;
+            pending.push_back({q, s.b, s.oa, s.ob});
+            walk.end = q;
+            return Status::success();
+        }
+        cur = t;
         if (oq > 0) {
-            edge = next3(ks);
+            edge = next3(kt);
             v = q;
         } else {
-            edge = prev3(ks);
+            edge = prev3(kt);
             u = q;
         }
     }
-    // Flip the crossed edges away (Sloan): each flip of a strictly convex quadrilateral either
-    // removes a crossing or keeps it queued; a non-convex one waits for its neighbours.
+}
+
+// Flips the crossed edges away (Sloan): each flip of a strictly convex quadrilateral either
+// removes a crossing or keeps it queued; a non-convex one waits for its neighbours. Then a-end
+// is an edge: constrain it and restore Delaunay around the new edges.
+Status Builder::flip_crossed_edges(const SegmentPiece& s, std::uint32_t end) {
     const Vec2 pe = w.points[end];
     new_edges.clear();
     std::size_t head = 0;
     const std::size_t max_iterations = 64 * (queue.size() + 4) * (queue.size() + 4);
+    std::uint32_t t;
+    int k;
     for (std::size_t iter = 0; head < queue.size(); ++iter) {
         if (iter > max_iterations) return Status::error(StatusCode::internal_error, "triangulate: segment flips did not end");
         const auto e = queue[head++];
         if (!w.find_edge(e[0], e[1], t, k)) return Status::error(StatusCode::internal_error, "triangulate: lost a crossed edge");
         const int i = prev3(k);
         const std::uint32_t p = w.tri[t][i];
-        const std::uint32_t s = w.nbr[t][i];
-        const std::uint32_t q = w.tri[s][w.opposite_index(s, e[0], e[1])];
+        const std::uint32_t n = w.nbr[t][i];
+        const std::uint32_t q = w.tri[n][w.opposite_index(n, e[0], e[1])];
         const double o1 = orient2d(w.points[p], w.points[q], w.points[e[0]]);
         const double o2 = orient2d(w.points[p], w.points[q], w.points[e[1]]);
         if (!((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0))) {
@@ -287,14 +342,14 @@ Status Builder::insert_segment(std::uint32_t a, std::uint32_t b, std::uint32_t o
             continue;
         }
         w.flip(t, i);
-        const bool touches_end = p == a || p == end || q == a || q == end;
-        const double op = orient2d(pa, pe, w.points[p]), oq = orient2d(pa, pe, w.points[q]);
+        const bool touches_end = p == s.a || p == end || q == s.a || q == end;
+        const double op = orient2d(s.pa, pe, w.points[p]), oq = orient2d(s.pa, pe, w.points[q]);
         if (!touches_end && ((op > 0 && oq < 0) || (op < 0 && oq > 0)))
             queue.push_back({p, q});
         else
             new_edges.push_back({p, q});
     }
-    if (!w.find_edge(a, end, t, k)) return Status::error(StatusCode::internal_error, "triangulate: segment missing after flips");
+    if (!w.find_edge(s.a, end, t, k)) return Status::error(StatusCode::internal_error, "triangulate: segment missing after flips");
     w.set_constrained(t, prev3(k), true);
     restore_delaunay();
     return Status::success();
@@ -330,17 +385,12 @@ Status check_triangulate_input(const Pslg& pslg, const TriangulateOptions& optio
     return Status::success();
 }
 
-// The steps of triangulate; may leave `mesh` half-built when a step fails (triangulate clears it).
-Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, TriMesh& mesh,
-                           TriangulateReport& report) {
-    mesh = TriMesh{};
-    report = TriangulateReport{};
+// Step 1: merges exactly equal vertices into the builder's points; distinct vertices keep the
+// order of their first occurrence. Fills report.vertex_map and `input_index` (the input vertex
+// of each mesh vertex).
+void merge_duplicate_vertices(const Pslg& pslg, Builder& builder, std::vector<std::uint32_t>& input_index,
+                              TriangulateReport& report) {
     const std::size_t n = pslg.vertices.size();
-    report.input_vertices = n;
-    const Status checked = check_triangulate_input(pslg, options);
-    if (!checked) return checked;
-
-    // 1. Merge duplicates; distinct vertices keep the order of their first occurrence.
     std::vector<std::uint32_t> order(n);
     for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
     std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
@@ -355,30 +405,27 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
         representative[i] = (r > 0 && pslg.vertices[order[r - 1]] == pslg.vertices[i]) ? representative[order[r - 1]] : i;
     }
     report.vertex_map.assign(n, kNoIndex);
-    Builder builder;
     Work& w = builder.w;
-    builder.report = &report;
-    builder.max_crossings = options.max_crossing_vertices;
     w.points.reserve(n + n / 8 + 16);  // room for crossing vertices
-    mesh.input_index.reserve(n + n / 8 + 16);
+    input_index.reserve(n + n / 8 + 16);
     for (std::size_t i = 0; i < n; ++i) {
         if (representative[i] == i) {
             report.vertex_map[i] = static_cast<std::uint32_t>(w.points.size());
             w.points.push_back(pslg.vertices[i]);
-            mesh.input_index.push_back(static_cast<std::uint32_t>(i));
+            input_index.push_back(static_cast<std::uint32_t>(i));
         } else {
             report.vertex_map[i] = report.vertex_map[representative[i]];
             ++report.merged_duplicate_vertices;
         }
     }
-    const std::size_t m = w.points.size();
-    if (m < 3) return Status::error(StatusCode::invalid_argument, "triangulate: fewer than 3 distinct vertices");
-    builder.kind.assign(m, VertexKind::input);
-    w.vertex_triangle.assign(m, kNoIndex);
+}
 
-    // 2. Hilbert order for insertion (index tie-break keeps it a total order).
-    double min_x = w.points[0].x, max_x = min_x, min_y = w.points[0].y, max_y = min_y;
-    for (const Vec2& p : w.points) {
+// Step 2a: the points in Hilbert-curve order (index tie-break keeps it a total order), as
+// (curve position, point) pairs. Also sets the builder's crossing snap distance from the extent.
+std::vector<std::pair<std::uint64_t, std::uint32_t>> hilbert_order(Builder& builder, const TriangulateOptions& options) {
+    const std::vector<Vec2>& points = builder.w.points;
+    double min_x = points[0].x, max_x = min_x, min_y = points[0].y, max_y = min_y;
+    for (const Vec2& p : points) {
         min_x = std::min(min_x, p.x);
         max_x = std::max(max_x, p.x);
         min_y = std::min(min_y, p.y);
@@ -387,19 +434,25 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
     const double span = std::max(max_x - min_x, max_y - min_y);
     builder.snap_distance = options.crossing_snap_fraction_of_extent * span;
     const double scale = span > 0 && std::isfinite(span) ? 65535.0 / span : 0.0;
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(m);
-    for (std::size_t i = 0; i < m; ++i) {
-        const double fx = (w.points[i].x - min_x) * scale, fy = (w.points[i].y - min_y) * scale;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const double fx = (points[i].x - min_x) * scale, fy = (points[i].y - min_y) * scale;
         const auto qx = static_cast<std::uint32_t>(std::min(65535.0, std::max(0.0, fx)));
         const auto qy = static_cast<std::uint32_t>(std::min(65535.0, std::max(0.0, fy)));
         keyed[i] = {hilbert_index(qx, qy), static_cast<std::uint32_t>(i)};
     }
     std::sort(keyed.begin(), keyed.end());
+    return keyed;
+}
 
-    // The first triangle: the first two points and the first point not collinear with them.
+// Step 2b: the first triangle (the first two points in curve order and the first point not
+// collinear with them, counter-clockwise) with its three ghost triangles. Sets `third` to the
+// curve rank of its third corner.
+Status make_first_triangle(const std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed, Work& w, std::size_t& third) {
+    const std::size_t m = keyed.size();
     const std::uint32_t p0 = keyed[0].second;
     std::uint32_t p1 = keyed[1].second;
-    std::size_t third = 2;
+    third = 2;
     while (third < m && orient2d(w.points[p0], w.points[p1], w.points[keyed[third].second]) == 0) ++third;
     if (third == m) return Status::error(StatusCode::invalid_argument, "triangulate: all vertices are collinear");
     std::uint32_t p2 = keyed[third].second;
@@ -419,7 +472,18 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
     for (std::uint32_t t = 0; t < 4; ++t) w.touch(t);
     w.vertex_triangle[p0] = w.vertex_triangle[p1] = w.vertex_triangle[p2] = 0;
     w.last = 0;
-    for (std::size_t r = 1; r < m; ++r) {
+    return Status::success();
+}
+
+// Step 2: the Delaunay triangulation of the merged points, inserted in Hilbert-curve order.
+Status insert_points_in_curve_order(Builder& builder, const TriangulateOptions& options) {
+    Work& w = builder.w;
+    const auto keyed = hilbert_order(builder, options);
+    std::size_t third = 0;
+    const Status first = make_first_triangle(keyed, w, third);
+    if (!first) return first;
+    const std::uint32_t p1 = w.tri[0][1], p2 = w.tri[0][2];  // the first triangle's other corners
+    for (std::size_t r = 1; r < keyed.size(); ++r) {
         if (r == third) continue;
         const std::uint32_t v = keyed[r].second;
         if (v == p1 || v == p2) continue;
@@ -428,8 +492,12 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
         if (!st) return st;
         if (used != v) return Status::error(StatusCode::internal_error, "triangulate: duplicate vertex after merging");
     }
+    return Status::success();
+}
 
-    // 3. Segments: map to mesh vertices, drop zero-length ones, drop repeats.
+// Step 3: the segments mapped to mesh vertices, zero-length ones and repeats dropped, then
+// inserted one by one (with the pieces their splits leave pending).
+Status insert_segments(const Pslg& pslg, Builder& builder, TriangulateReport& report) {
     std::vector<std::array<std::uint32_t, 2>> segments;
     segments.reserve(pslg.segments.size());
     for (const auto& s : pslg.segments) {
@@ -451,14 +519,16 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
             const auto s = builder.pending.back();
             builder.pending.pop_back();
             const Status st = builder.insert_segment(s[0], s[1], s[2], s[3]);
-            if (!st) {
-                mesh = TriMesh{};
-                return st;
-            }
+            if (!st) return st;
         }
     }
+    return Status::success();
+}
 
-    // 4. Domain.
+// Step 4: marks the triangles outside the domain (1): the ghosts, with options.domain ==
+// enclosed_by_segments everything reached from them without crossing a segment, and with
+// options.use_holes everything reached from each hole's seed point.
+std::vector<std::uint8_t> mark_outside_triangles(const Pslg& pslg, const TriangulateOptions& options, Work& w) {
     const std::size_t total = w.tri.size();
     std::vector<std::uint8_t> outside(total, 0);
     std::vector<std::uint32_t> stack;
@@ -490,6 +560,15 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
             eat();
         }
     }
+    return outside;
+}
+
+// Step 4 (end): the mesh of the triangles inside the domain, renumbered in order; every edge without
+// a neighbour is constrained. Moves the builder's points and kinds into `mesh`.
+Status assemble_mesh(const std::vector<std::uint8_t>& outside, Builder& builder, std::vector<std::uint32_t>& input_index,
+                     TriMesh& mesh, TriangulateReport& report) {
+    Work& w = builder.w;
+    const std::size_t total = w.tri.size();
     std::vector<std::uint32_t> new_index(total, kNoIndex);
     std::uint32_t kept = 0;
     for (std::uint32_t t = 0; t < total; ++t) {
@@ -500,15 +579,17 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
         new_index[t] = kept++;
     }
     if (kept == 0) return Status::error(StatusCode::invalid_argument, "triangulate: the holes and the exterior remove every triangle");
-    mesh.vertices = std::move(w.points);
-    mesh.kind = std::move(builder.kind);
-    mesh.input_index.resize(mesh.vertices.size(), kNoIndex);
-    mesh.triangles.reserve(kept);
-    mesh.neighbours.reserve(kept);
-    mesh.constrained.reserve(kept);
+    TriMesh result;
+    result.vertices = std::move(w.points);
+    result.kind = std::move(builder.kind);
+    result.input_index = std::move(input_index);
+    result.input_index.resize(result.vertices.size(), kNoIndex);  // crossing vertices have no input vertex
+    result.triangles.reserve(kept);
+    result.neighbours.reserve(kept);
+    result.constrained.reserve(kept);
     for (std::uint32_t t = 0; t < total; ++t) {
         if (new_index[t] == kNoIndex) continue;
-        mesh.triangles.push_back(w.tri[t]);
+        result.triangles.push_back(w.tri[t]);
         std::array<std::uint32_t, 3> nb;
         std::array<bool, 3> cn;
         for (int k = 0; k < 3; ++k) {
@@ -516,18 +597,38 @@ Status build_triangulation(const Pslg& pslg, const TriangulateOptions& options, 
             nb[k] = s == kNoIndex ? kNoIndex : new_index[s];
             cn[k] = w.con[t][k] || nb[k] == kNoIndex;
         }
-        mesh.neighbours.push_back(nb);
-        mesh.constrained.push_back(cn);
+        result.neighbours.push_back(nb);
+        result.constrained.push_back(cn);
     }
+    mesh = std::move(result);
     return Status::success();
 }
 
 }  // namespace
 
+// The steps of the file header's list. The mesh is built in the builder and moved into `mesh`
+// only by the last step, so `mesh` stays empty when any step fails (triangulation.hpp).
 Status triangulate(const Pslg& pslg, const TriangulateOptions& options, TriMesh& mesh, TriangulateReport& report) {
-    const Status st = build_triangulation(pslg, options, mesh, report);
-    if (!st) mesh = TriMesh{};  // triangulation.hpp: on error `mesh` is cleared, whichever step failed
-    return st;
+    mesh = TriMesh{};
+    report = TriangulateReport{};
+    report.input_vertices = pslg.vertices.size();
+    const Status checked = check_triangulate_input(pslg, options);
+    if (!checked) return checked;
+    Builder builder;
+    builder.report = &report;
+    builder.max_crossings = options.max_crossing_vertices;
+    std::vector<std::uint32_t> input_index;
+    merge_duplicate_vertices(pslg, builder, input_index, report);
+    const std::size_t m = builder.w.points.size();
+    if (m < 3) return Status::error(StatusCode::invalid_argument, "triangulate: fewer than 3 distinct vertices");
+    builder.kind.assign(m, VertexKind::input);
+    builder.w.vertex_triangle.assign(m, kNoIndex);
+    const Status delaunay = insert_points_in_curve_order(builder, options);
+    if (!delaunay) return delaunay;
+    const Status segments = insert_segments(pslg, builder, report);
+    if (!segments) return segments;
+    const std::vector<std::uint8_t> outside = mark_outside_triangles(pslg, options, builder.w);
+    return assemble_mesh(outside, builder, input_index, mesh, report);
 }
 
 }  // namespace ccm
