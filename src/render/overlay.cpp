@@ -77,20 +77,28 @@ Status render_overlay(const ImageView& photo, const PolygonMesh& mesh, const Ove
     std::sort(constrained.begin(), constrained.end());
     constrained.erase(std::unique(constrained.begin(), constrained.end()), constrained.end());
 
-    Image u8;
-    st = to_u8(photo, u8);
-    if (!st) return st;
+    // An 8-bit photo is read in place: a converted copy (to_u8) only for 16-bit and float
+    // samples, so the usual run holds no second copy of the photo next to the overlay.
+    Image converted;
+    ImageView src = photo;
+    if (photo.type != SampleType::u8) {
+        st = to_u8(photo, converted);
+        if (!st) return st;
+        src = converted.view();
+    }
     st = out.resize(photo.width, photo.height, 3, SampleType::u8);
     if (!st) return st;
-    const std::size_t npix = static_cast<std::size_t>(photo.width) * photo.height;
-    const std::uint8_t* src = u8.u8_data();
     std::uint8_t* dst = out.u8_data();
-    for (std::size_t p = 0; p < npix; ++p) {
-        const std::uint8_t* s = src + p * u8.channels;
-        if (u8.channels >= 3) {
-            dst[3 * p] = s[0], dst[3 * p + 1] = s[1], dst[3 * p + 2] = s[2];
-        } else {
-            dst[3 * p] = dst[3 * p + 1] = dst[3 * p + 2] = s[0];
+    const std::size_t nc = static_cast<std::size_t>(src.channels);
+    for (std::int32_t y = 0; y < photo.height; ++y) {
+        const std::uint8_t* row = src.row(y);
+        for (std::int32_t x = 0; x < photo.width; ++x, dst += 3) {
+            const std::uint8_t* s = row + static_cast<std::size_t>(x) * nc;
+            if (nc >= 3) {
+                dst[0] = s[0], dst[1] = s[1], dst[2] = s[2];
+            } else {
+                dst[0] = dst[1] = dst[2] = s[0];
+            }
         }
     }
     const double hw = 0.5 * options.line_width_px;
