@@ -34,6 +34,9 @@
 #include <unistd.h>
 #define CCM_ISATTY(fd) isatty(fd)
 #endif
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace ccm::cli {
 
@@ -306,6 +309,16 @@ Status append_file(const std::string& path, const std::string& text) {
     return Status::success();
 }
 
+// Gives the free pages of the heap back to the system. glibc keeps freed blocks resident once
+// its trim threshold has grown past the largest block freed (LSD's and the coverage's per-pixel
+// buffers), so without this the pictures' buffers would be added to the leftovers of the
+// pipeline instead of reusing their room: about 1 byte per pixel of the peak.
+void release_free_memory() {
+#if defined(__GLIBC__)
+    malloc_trim(0);
+#endif
+}
+
 // Writes the outputs; releases r.coverage and the pictures as soon as they are written (the
 // peak memory of a run is here).
 Status write_outputs(const std::string& prefix, const std::string& path, const Image& img,
@@ -340,6 +353,7 @@ Status write_outputs(const std::string& prefix, const std::string& path, const I
         st = write_image(rec.view(), prefix + ".png", cfg.png_level);
         if (!st) return st;
     }
+    release_free_memory();
     Image overlay;
     st = render_overlay(img.view(), r.polygons, OverlayOptions{}, overlay);
     if (!st) return st;
@@ -526,6 +540,7 @@ Outcome run_one(const std::string& path, const std::string& prefix, const RunCon
         st = stage_explorer_html(path, img, r, cfg.pipeline, json_summary(path, r, cfg, scored ? &scores : nullptr), page);
         if (st) st = write_file(cfg.html_path, page);
     }
+    release_free_memory();  // the pipeline's scratch, before the pictures
     if (st) st = write_outputs(prefix, path, img, r, cfg, scored ? &scores : nullptr);
     if (st && !r.curve.empty())
         st = write_curve_outputs(prefix, path, img, r, cfg.both_objectives ? &faithful : nullptr, cfg);
