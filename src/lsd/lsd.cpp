@@ -43,7 +43,8 @@ std::size_t lsd::Buffers::reserved_bytes() const {
     std::size_t total = bytes_of(row_caches) + bytes_of(plan_x.index) + bytes_of(plan_x.weight) +
                         bytes_of(plan_x.first) + bytes_of(plan_y.index) + bytes_of(plan_y.weight) +
                         bytes_of(gray_image) + bytes_of(image) + bytes_of(used) +
-                        bytes_of(bin_start) + bytes_of(order) + bytes_of(region) +
+                        bytes_of(bucket_start) + bytes_of(order) + bytes_of(seed_runs) +
+                        bytes_of(region) +
                         bytes_of(log_gamma);
     for (const Image& im : gray_image) total += bytes_of(im.bytes);
     for (const RowCache& c : row_caches)
@@ -86,7 +87,7 @@ Status check_scaled_size(const ImageView& image, const LsdOptions& o, std::int32
     const bool resample = o.scale != 1.0;
     const double dw = resample ? std::ceil(image.width * o.scale) : image.width;
     const double dh = resample ? std::ceil(image.height * o.scale) : image.height;
-    // Pixels are indexed with 32 bits (the pseudo-order list): a cap of its own, whatever the
+    // The seed list counts its entries with 32 bits (SeedRun): a cap of its own, whatever the
     // limits say.
     if (dw > o.limits.max_dimension || dh > o.limits.max_dimension ||
         dw * dh > static_cast<double>(o.limits.max_pixels) || dw * dh > 4294967295.0)
@@ -169,49 +170,75 @@ Segment to_segment(const lsd::Rect& rect, double log_nfa, const LsdOptions& o) {
     return seg;
 }
 
-// The loop over the seeds in pseudo-order (§2.5): every free seed gives a candidate, the
-// meaningful ones are appended to `segments` (and labelled in `labels` when not null).
-// budget_exhausted beyond limits.max_segments, with the first max_segments kept.
+// The seed list (Buffers::order, seed_runs) as plain pointers, so that the seed loop keeps them
+// in registers.
+struct SeedList {
+    const std::uint16_t* order;
+    std::size_t size;
+    const lsd::SeedRun* runs;
+    std::size_t run_count;
+    lsd::SeedKeys keys;
+
+    /// The pixel of entry k, which lies in run r or after it.
+    lsd::Pixel pixel(std::size_t r, std::size_t k) const {
+        while (k >= runs[r].end) ++r;
+        return keys.pixel(runs[r].high, order[k]);
+    }
+};
+
+// Asks for the data region growing reads first from seed p (its mark and the three rows around
+// it), so that it is in cache when p's turn comes.
+void prefetch_seed(const lsd::Field& f, lsd::Pixel p) {
+#if defined(__GNUC__)
+    const std::size_t sw = static_cast<std::size_t>(f.width);
+    const std::size_t at = static_cast<std::size_t>(p.y) * sw + static_cast<std::size_t>(p.x);
+    __builtin_prefetch(f.used + at);
+    if (f.image) {  // null for colour edges, whose field is stored
+        __builtin_prefetch(f.image + at);
+        if (p.y > 0) __builtin_prefetch(f.image + (at - sw));
+        if (p.y + 1 < f.height) __builtin_prefetch(f.image + (at + sw));
+    }
+#else
+    (void)f;
+    (void)p;
+#endif
+}
+
+// The loop over the seeds in pseudo-order (§2.5), run by run of the seed list: every free seed
+// gives a candidate, the meaningful ones are appended to `segments` (and labelled in `labels`
+// when not null). budget_exhausted beyond limits.max_segments, with the first max_segments kept.
 Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& o,
                     lsd::Buffers& ws, std::vector<Segment>& segments,
                     std::vector<std::int32_t>* labels) {
     using namespace lsd;
     const std::size_t sw = static_cast<std::size_t>(f.width);
-    const std::size_t n = sw * static_cast<std::size_t>(f.height);
     constexpr std::size_t kPrefetchAhead = 12;
-    const std::size_t n_order = ws.order.size();
-    const std::uint32_t* order = ws.order.data();
+    const SeedList list{ws.order.data(), ws.order.size(), ws.seed_runs.data(), ws.seed_runs.size(),
+                        SeedKeys(f.height)};
     Region reg(ws.region);
     Rect rect;
     double log_nfa = 0.0;
-    for (std::size_t oi = 0; oi < n_order; ++oi) {
-        const std::uint32_t s = order[oi];
-#if defined(__GNUC__)
-        // Seeds come in gradient order, i.e. scattered over the image: fetch the data of a seed
-        // a little ahead (its mark and the three rows region growing reads first).
-        if (oi + kPrefetchAhead < n_order) {
-            const std::size_t ahead = order[oi + kPrefetchAhead];
-            __builtin_prefetch(f.used + ahead);
-            if (f.image) {  // null for colour edges, whose field is stored
-                __builtin_prefetch(f.image + ahead);
-                if (ahead >= sw) __builtin_prefetch(f.image + (ahead - sw));
-                if (ahead + sw < n) __builtin_prefetch(f.image + (ahead + sw));
+    std::size_t oi = 0;
+    for (std::size_t r = 0; r < list.run_count; ++r) {
+        const std::uint64_t high = list.runs[r].high;
+        for (; oi < list.runs[r].end; ++oi) {
+            const Pixel seed = list.keys.pixel(high, list.order[oi]);
+            const std::size_t s = static_cast<std::size_t>(seed.y) * sw + static_cast<std::size_t>(seed.x);
+            // Seeds come in gradient order, i.e. scattered over the image: fetch a seed's data a
+            // little ahead.
+            if (oi + kPrefetchAhead < list.size) prefetch_seed(f, list.pixel(r, oi + kPrefetchAhead));
+            if (f.used[s]) continue;
+            if (!candidate_from_seed(f, seed, t, o, reg, ws.log_gamma, rect, log_nfa)) continue;
+            if (static_cast<std::int64_t>(segments.size()) >= o.limits.max_segments)
+                return Status::error(StatusCode::budget_exhausted,
+                                     "lsd: stopped at " + std::to_string(segments.size()) +
+                                         " segments (limits.max_segments)");
+            segments.push_back(to_segment(rect, log_nfa, o));
+            if (labels) {
+                const std::int32_t label = static_cast<std::int32_t>(segments.size());
+                for (const Pixel& q : reg)
+                    (*labels)[static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x)] = label;
             }
-        }
-#endif
-        if (f.used[s]) continue;
-        const Pixel seed{static_cast<std::int32_t>(s % static_cast<std::uint32_t>(f.width)),
-                         static_cast<std::int32_t>(s / static_cast<std::uint32_t>(f.width))};
-        if (!candidate_from_seed(f, seed, t, o, reg, ws.log_gamma, rect, log_nfa)) continue;
-        if (static_cast<std::int64_t>(segments.size()) >= o.limits.max_segments)
-            return Status::error(StatusCode::budget_exhausted,
-                                 "lsd: stopped at " + std::to_string(segments.size()) +
-                                     " segments (limits.max_segments)");
-        segments.push_back(to_segment(rect, log_nfa, o));
-        if (labels) {
-            const std::int32_t label = static_cast<std::int32_t>(segments.size());
-            for (const Pixel& q : reg)
-                (*labels)[static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x)] = label;
         }
     }
     return Status::success();

@@ -109,55 +109,83 @@ std::size_t bin_rank(double norm, double max_grad, std::size_t bins) {
     return bins - 1 - b;
 }
 
-// Very many bins (an unusual option value): a comparison sort on (bin from the top, x-major
-// position) gives the same order without a table of n_bins counters.
+// The seed runs of a list whose entries [0, end) are in seed order, from the offsets of
+// consecutive buckets: bucket c (bin rank c / highs, key high bits c % highs) ends at ends[c].
+void runs_from_bucket_ends(const std::uint32_t* ends, std::size_t buckets, std::size_t highs,
+                           std::vector<SeedRun>& runs) {
+    std::size_t non_empty = 0;
+    for (std::size_t c = 0; c < buckets; ++c) non_empty += ends[c] != (c ? ends[c - 1] : 0u);
+    runs.reserve(non_empty);  // exactly: about one run per 30 pixels on a photo
+    std::uint32_t previous = 0;
+    for (std::size_t c = 0; c < buckets; ++c) {
+        if (ends[c] == previous) continue;  // an empty bucket makes no run
+        runs.push_back({ends[c], static_cast<std::uint32_t>(c % highs)});
+        previous = ends[c];
+    }
+}
+
+// Very many buckets (an unusual n_bins): a comparison sort on (bin from the top, key) gives the
+// same order without a table of counters per bucket.
 void order_by_sort(const Field& f, double max_grad, std::size_t bins, std::size_t defined,
                    Buffers& ws) {
     const std::size_t sw = static_cast<std::size_t>(f.width);
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+    const SeedKeys keys(f.height);
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> keyed;
     keyed.reserve(defined);
-    for (std::int32_t x = 0; x + 1 < f.width; ++x) {
-        for (std::int32_t y = 0; y + 1 < f.height; ++y) {
+    for (std::int32_t y = 0; y + 1 < f.height; ++y) {
+        for (std::int32_t x = 0; x + 1 < f.width; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * sw + static_cast<std::size_t>(x);
             if (f.used[i]) continue;
             keyed.push_back({static_cast<std::uint64_t>(bin_rank(f.norm(i), max_grad, bins)),
-                             static_cast<std::uint32_t>(keyed.size())});
-            ws.order.push_back(static_cast<std::uint32_t>(i));
+                             keys.key(x, y)});
         }
     }
-    // The second member (position in x-major order) breaks ties: a total order.
+    // Keys are distinct: a total order, the x-major order inside a bin.
     std::sort(keyed.begin(), keyed.end());
-    UninitVector<std::uint32_t> sorted(defined);
-    for (std::size_t j = 0; j < defined; ++j) sorted[j] = ws.order[keyed[j].second];
-    ws.order.swap(sorted);
+    ws.order.resize(defined);
+    for (std::size_t j = 0; j < defined; ++j) {
+        ws.order[j] = static_cast<std::uint16_t>(keyed[j].second & 0xFFFFu);
+        const bool last = j + 1 == defined;
+        if (last || keyed[j + 1].first != keyed[j].first ||
+            keyed[j + 1].second >> 16 != keyed[j].second >> 16)
+            ws.seed_runs.push_back({static_cast<std::uint32_t>(j + 1),
+                                    static_cast<std::uint32_t>(keyed[j].second >> 16)});
+    }
 }
 
-// Counting sort, bins from the largest norm down, x-major inside a bin. The norms are computed
-// again in each of the two passes rather than kept (2 bytes per pixel less, for two square
-// roots per defined pixel).
-void order_by_counting(const Field& f, double max_grad, std::size_t bins, std::size_t defined,
-                       Buffers& ws) {
+// Counting sort into buckets (bin from the largest norm down, then the key's high bits), x-major
+// inside a bucket, hence inside a bin. The norms are computed again in each of the two passes
+// rather than kept (2 bytes per pixel less, for two square roots per defined pixel); the count
+// pass runs in row order, which reads the image in memory order.
+void order_by_counting(const Field& f, double max_grad, std::size_t bins, std::size_t highs,
+                       std::size_t defined, Buffers& ws) {
     const std::size_t sw = static_cast<std::size_t>(f.width);
-    ws.bin_start.assign(bins + 1, 0u);
-    std::uint32_t* count = ws.bin_start.data();
+    const SeedKeys keys(f.height);
+    const std::size_t buckets = bins * highs;
+    ws.bucket_start.assign(buckets + 1, 0u);
+    std::uint32_t* count = ws.bucket_start.data();
     for (std::int32_t y = 0; y + 1 < f.height; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * sw;
         for (std::int32_t x = 0; x + 1 < f.width; ++x) {
             const std::size_t i = row + static_cast<std::size_t>(x);
             if (f.used[i]) continue;
-            ++count[bin_rank(f.norm(i), max_grad, bins) + 1];
+            ++count[bin_rank(f.norm(i), max_grad, bins) * highs + (keys.key(x, y) >> 16) + 1];
         }
     }
-    for (std::size_t b = 1; b <= bins; ++b) count[b] += count[b - 1];
+    for (std::size_t c = 1; c <= buckets; ++c) count[c] += count[c - 1];
     ws.order.resize(defined);
-    std::uint32_t* order = ws.order.data();
+    std::uint16_t* order = ws.order.data();
     for (std::int32_t x = 0; x + 1 < f.width; ++x) {
         for (std::int32_t y = 0; y + 1 < f.height; ++y) {
             const std::size_t i = static_cast<std::size_t>(y) * sw + static_cast<std::size_t>(x);
             if (f.used[i]) continue;
-            order[count[bin_rank(f.norm(i), max_grad, bins)]++] = static_cast<std::uint32_t>(i);
+            const std::uint64_t key = keys.key(x, y);
+            const std::size_t c = bin_rank(f.norm(i), max_grad, bins) * highs + (key >> 16);
+            order[count[c]++] = static_cast<std::uint16_t>(key & 0xFFFFu);
         }
     }
+    // Each bucket's offset has moved to its end.
+    runs_from_bucket_ends(count, buckets, highs, ws.seed_runs);
 }
 
 }  // namespace
@@ -165,17 +193,21 @@ void order_by_counting(const Field& f, double max_grad, std::size_t bins, std::s
 void order_by_gradient(const Field& f, double max_grad, std::size_t defined, int n_bins,
                        Buffers& ws) {
     ws.order.clear();
+    ws.seed_runs.clear();
     if (defined == 0) return;
     const std::size_t bins = static_cast<std::size_t>(n_bins);
-    if (bins > 65536)
+    const std::size_t highs = (SeedKeys(f.height).key(f.width - 1, f.height - 1) >> 16) + 1;
+    // The counters stay small next to the image: at most a quarter of a counter per pixel
+    // (always so for the default 1024 bins, which need about one per 32 pixels).
+    const std::size_t pixels = static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height);
+    if (bins > 65536 || bins * highs > std::max<std::size_t>(65536, pixels / 4))
         order_by_sort(f, max_grad, bins, defined, ws);
     else
-        order_by_counting(f, max_grad, bins, defined, ws);
+        order_by_counting(f, max_grad, bins, highs, defined, ws);
 }
 
 void compute_gradient_and_order(const ScaledRows& rows, std::int32_t w, std::int32_t h,
                                 double rho, int n_bins, int threads, Buffers& ws) {
-    ws.order.clear();
     double max_grad = 0.0;
     const std::size_t defined = scale_and_mark(rows, w, h, rho, threads, ws, max_grad);
     Field f;

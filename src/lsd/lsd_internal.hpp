@@ -88,6 +88,34 @@ struct Rect {
     double p = 0;           // prec / pi: probability that a random pixel is aligned
 };
 
+/// Where a pixel sits in the seed list (Buffers::order): its key is x << y_bits | y, with y_bits
+/// the fewest bits that hold every row, so keys increase in x-major order (x outer, y inner,
+/// the order inside a bin, docs/lsd.md#gradient-and-pseudo-ordering). The list stores the low
+/// 16 bits of each key; the high bits are shared by a run of entries (SeedRun).
+struct SeedKeys {
+    int y_bits = 0;
+
+    explicit SeedKeys(std::int32_t height) {
+        while ((std::int64_t{1} << y_bits) < height) ++y_bits;
+    }
+    std::uint64_t key(std::int32_t x, std::int32_t y) const {
+        return (static_cast<std::uint64_t>(x) << y_bits) | static_cast<std::uint64_t>(y);
+    }
+    Pixel pixel(std::uint64_t high, std::uint16_t low) const {
+        const std::uint64_t k = (high << 16) | low;
+        return {static_cast<std::int32_t>(k >> y_bits),
+                static_cast<std::int32_t>(k & ((std::uint64_t{1} << y_bits) - 1))};
+    }
+};
+
+/// A run of the seed list: the entries of Buffers::order from the previous run's end up to `end`
+/// are the low 16 bits of keys whose bits above 16 are `high`. Keys stay below twice the pixel
+/// count (< 2^33, check_scaled_size), so `high` fits 32 bits.
+struct SeedRun {
+    std::uint32_t end;
+    std::uint32_t high;
+};
+
 /// One output sample of the separable Gaussian resampler: where its taps start in a table.
 struct SamplingPlan {
     int taps = 0;                     // 2h + 1
@@ -200,9 +228,12 @@ struct Buffers {
     // stored_dir and stored_norm), 24 bytes per scaled pixel; empty for the gray detector.
     UninitVector<Dir> color_dir;
     UninitVector<double> color_norm;
-    std::vector<std::uint32_t> bin_start;  // counting-sort offsets, n_bins + 1
-    UninitVector<std::uint32_t> order;     // defined pixels (linear index) in pseudo-order,
-                                           // written in full after its resize
+    // The seed list (§2.5): the defined pixels in pseudo-order as 16-bit key parts (SeedKeys)
+    // and the runs that give the rest of each key, 2 bytes per defined pixel instead of a 4-byte
+    // index; `bucket_start` holds the counting sort's offsets, one per (bin, key high bits).
+    std::vector<std::uint32_t> bucket_start;
+    UninitVector<std::uint16_t> order;  // written in full after its resize
+    std::vector<SeedRun> seed_runs;
     // Per region / rectangle.
     std::vector<Pixel> region;             // buffer of the region being grown
     std::vector<double> log_gamma;         // lnΓ(i) for integer i, NaN = not computed yet
@@ -294,13 +325,14 @@ private:
 
 /// 2x2 gradient, level-line angles with threshold rho (paper §2.2–2.3) and the pseudo-ordering
 /// by gradient norm in n_bins bins (§2.5; x-major order inside a bin, bins from the largest).
-/// Fills ws.image (the scaled image), ws.used (0 or 2) and ws.order. The scaled rows and the
+/// Fills ws.image (the scaled image), ws.used (0 or 2) and the seed list. The scaled rows and the
 /// marks are computed in bands of rows on up to `threads` threads (same bits for any count).
 void compute_gradient_and_order(const ScaledRows& rows, std::int32_t w, std::int32_t h,
                                 double rho, int n_bins, int threads, Buffers& ws);
 
 /// The pseudo-ordering alone (§2.5) of the `defined` free pixels (used 0) of f, whose largest
-/// norm is max_grad: fills ws.order. Shared by the gray and the colour gradient.
+/// norm is max_grad: fills ws.order and ws.seed_runs. Shared by the gray and the colour
+/// gradient.
 void order_by_gradient(const Field& f, double max_grad, std::size_t defined, int n_bins,
                        Buffers& ws);
 
@@ -324,7 +356,7 @@ private:
 /// compute_gradient_and_order for colour: Di Zenzo's gradient of the three channels (largest
 /// eigenvalue of the colour structure tensor, its eigenvector oriented by the dominant channel),
 /// then the same threshold and pseudo-ordering.
-/// Fills ws.color_dir, ws.color_norm, ws.used (0 or 2) and ws.order; one thread (the colour
+/// Fills ws.color_dir, ws.color_norm, ws.used (0 or 2) and the seed list; one thread (the colour
 /// path is opt-in and not parallelised).
 void compute_color_gradient_and_order(ColorScaledRows& rows, std::int32_t w, std::int32_t h,
                                       double rho, int n_bins, Buffers& ws);
