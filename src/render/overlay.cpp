@@ -70,20 +70,29 @@ Status collect_overlay_edges(const PolygonMesh& mesh, std::vector<Edge>& edges, 
 
 // The photo as 8-bit RGB (gray repeated in the three channels), the canvas of the overlay.
 Status photo_as_rgb(const ImageView& photo, Image& out) {
-    Image u8;
-    Status st = to_u8(photo, u8);
-    if (!st) return st;
+    Status st;
+    // An 8-bit photo is read in place: a converted copy (to_u8) only for 16-bit and float
+    // samples, so the usual run holds no second copy of the photo next to the overlay.
+    Image converted;
+    ImageView src = photo;
+    if (photo.type != SampleType::u8) {
+        st = to_u8(photo, converted);
+        if (!st) return st;
+        src = converted.view();
+    }
     st = out.resize(photo.width, photo.height, 3, SampleType::u8);
     if (!st) return st;
-    const std::size_t npix = static_cast<std::size_t>(photo.width) * photo.height;
-    const std::uint8_t* src = u8.u8_data();
     std::uint8_t* dst = out.u8_data();
-    for (std::size_t p = 0; p < npix; ++p) {
-        const std::uint8_t* s = src + p * u8.channels;
-        if (u8.channels >= 3) {
-            dst[3 * p] = s[0], dst[3 * p + 1] = s[1], dst[3 * p + 2] = s[2];
-        } else {
-            dst[3 * p] = dst[3 * p + 1] = dst[3 * p + 2] = s[0];
+    const std::size_t nc = static_cast<std::size_t>(src.channels);
+    for (std::int32_t y = 0; y < photo.height; ++y) {
+        const std::uint8_t* row = src.row(y);
+        for (std::int32_t x = 0; x < photo.width; ++x, dst += 3) {
+            const std::uint8_t* s = row + static_cast<std::size_t>(x) * nc;
+            if (nc >= 3) {
+                dst[0] = s[0], dst[1] = s[1], dst[2] = s[2];
+            } else {
+                dst[0] = dst[1] = dst[2] = s[0];
+            }
         }
     }
     return Status::success();
@@ -103,20 +112,25 @@ Status render_overlay(const ImageView& photo, const PolygonMesh& mesh, const Ove
     std::vector<Edge> edges, constrained;
     st = collect_overlay_edges(mesh, edges, constrained);
     if (!st) return st;
-    st = photo_as_rgb(photo, out);
+    // Drawn on a local canvas and moved into `out` only when every edge was drawn: on error
+    // `out` stays empty.
+    Image canvas;
+    st = photo_as_rgb(photo, canvas);
     if (!st) return st;
     // The constrained edges last, over the others.
     const double hw = 0.5 * options.line_width_px;
     std::vector<PixelArea> areas;
     for (const Edge& e : edges)
         if (!std::binary_search(constrained.begin(), constrained.end(), e))
-            draw_edge(mesh.vertices[e.first], mesh.vertices[e.second], hw, options.color, options.opacity, out, areas);
+            draw_edge(mesh.vertices[e.first], mesh.vertices[e.second], hw, options.color, options.opacity, canvas,
+                      areas);
     for (const Edge& e : constrained) {
         const Vec2 a = mesh.vertices[e.first], b = mesh.vertices[e.second];
         if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y))
             return bad("overlay: a constrained edge has a NaN or infinite vertex");
-        draw_edge(a, b, hw, options.constrained_color, options.opacity, out, areas);
+        draw_edge(a, b, hw, options.constrained_color, options.opacity, canvas, areas);
     }
+    out = std::move(canvas);
     return Status::success();
 }
 

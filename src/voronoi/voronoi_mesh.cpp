@@ -308,8 +308,15 @@ Status voronoi_mesh(const std::vector<Vec2>& centres, std::int32_t width, std::i
     if (!st) return st;
     std::vector<std::uint32_t> root;
     std::vector<Vec2> position;
-    voronoi_vertices(tri, rect, options.vertex_merge_tolerance_px, root, position, merged_vertices);
-    return clip_cells(centres.size(), tri, rect, root, position, mesh);
+    std::size_t merged = 0;
+    voronoi_vertices(tri, rect, options.vertex_merge_tolerance_px, root, position, merged);
+    // Built in a local and moved out only on success: on error `mesh` stays empty.
+    PolygonMesh cells;
+    st = clip_cells(centres.size(), tri, rect, root, position, cells);
+    if (!st) return st;
+    mesh = std::move(cells);
+    merged_vertices = merged;
+    return Status::success();
 }
 
 }  // namespace ccm
