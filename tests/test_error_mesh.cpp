@@ -164,6 +164,55 @@ TEST_CASE("error mesh: vertex optimisation lowers RE and keeps every guarantee",
     CHECK(check_vertex_optimisation(camera, 800) > 0);
 }
 
+// Trades at a fixed count (docs/error-mesh.md#fixed-count-trades) run after the vertex
+// optimisation, so the run without them is the mesh they start from: mean-colour RE never rises
+// and falls with every trade, the count, the vertices and the constrained edges stay, every
+// guarantee holds (the pipeline validates with G), and the bits do not depend on the run or on
+// the number of threads. Returns the number of trades.
+std::size_t check_trades(const ccm::Image& img, std::size_t count) {
+    ccm::PipelineOptions opt = error_options({count});
+    opt.error.trades = false;
+    ccm::PipelineResult off, on, again;
+    REQUIRE(ccm::run_pipeline(img.view(), opt, off).ok());
+    REQUIRE(off.validation.ok());
+    opt.error.trades = true;
+    REQUIRE(ccm::run_pipeline(img.view(), opt, on).ok());
+    INFO(on.validation.first_problem());
+    REQUIRE(on.validation.ok());
+    opt.threads = 3;
+    REQUIRE(ccm::run_pipeline(img.view(), opt, again).ok());
+    CHECK(on.polygons.faces.size() == off.polygons.faces.size());
+    if (off.polygons.faces.size() == count) CHECK(on.polygons.faces.size() == count);
+    CHECK(on.polygons.vertices == off.polygons.vertices);
+    CHECK(on.polygons.constrained_edges == off.polygons.constrained_edges);
+    CHECK(again.polygons.faces == on.polygons.faces);
+    CHECK(again.polygons.vertices == on.polygons.vertices);
+    CHECK(again.nrms == on.nrms);
+    ccm::PolygonMoments moments = gray_moments(img);
+    const double before = mean_colour_re(off.polygons, moments);
+    const double after = mean_colour_re(on.polygons, moments);
+    INFO("RE without trades " << before << ", with " << after << ", trades " << on.error_report.trades);
+    CHECK(after <= before * (1 + 1e-12));
+    if (on.error_report.trades > 0) CHECK(after < before);
+    else CHECK(on.polygons.faces == off.polygons.faces);
+    return on.error_report.trades;
+}
+
+TEST_CASE("error mesh: trades at a fixed count lower RE and keep every guarantee", "[error_mesh]") {
+    SplitMix64 rng{20261222};
+    std::size_t trades = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        const int w = 40 + static_cast<int>(rng.below(40)), h = 32 + static_cast<int>(rng.below(40));
+        const ccm::Image img = random_image(rng, w, h);
+        INFO("trial " << trial);
+        trades += check_trades(img, 10 + rng.below(80));
+    }
+    CHECK(trades > 0);
+    ccm::Image camera;
+    REQUIRE(ccm::load_image(ccm::test_support::repo_data("camera.pgm"), camera).ok());
+    CHECK(check_trades(camera, 800) > 0);
+}
+
 TEST_CASE("error mesh: vertex optimisation refuses bad input and leaves the mesh alone", "[error_mesh]") {
     ccm::PolygonMesh mesh;
     mesh.vertices = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};

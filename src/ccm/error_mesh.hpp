@@ -68,6 +68,10 @@ struct ErrorMeshOptions {
     /// Share of the movable vertices visited per sweep: those with the largest predicted gain
     /// (the derivative of RE times the first step). In (0, 1].
     double vertex_fraction = 0.5;
+    /// Fixed-count trades (docs/error-mesh.md#fixed-count-trades): at each target count, the
+    /// cheapest merge of two adjacent faces is traded for the best split of another face along a
+    /// chord while that lowers RE, at most once per face of the count. Ignored in threshold mode.
+    bool trades = true;
 };
 
 /// What the error merge did.
@@ -79,6 +83,7 @@ struct ErrorMergeReport {
     std::size_t refused_by_cost = 0;   ///< merges above max_merge_cost (threshold mode)
     bool stuck = false;                ///< a requested count could not be reached
     std::size_t vertex_moves = 0;      ///< vertex moves of the vertex optimisation (all counts)
+    std::size_t trades = 0;            ///< merge-for-split trades at the target counts (all counts)
 };
 
 /// What optimize_vertices did.

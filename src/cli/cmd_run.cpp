@@ -74,6 +74,8 @@ const char* const kHelpRun =
     "                       triangles per face of the largest count             (4.5)\n"
     "  --min-contrast C     error objective: leave out of G the segments whose two sides\n"
     "                       differ by less than C gray levels (listed in PREFIX.json)  (0)\n"
+    "  --no-trades          error objective at --faces N: no trades of the cheapest merge\n"
+    "                       for the best split of a face while they lower the error\n"
     "  --color-edges E      colour input: LSD on the colour gradient (Di Zenzo) to find\n"
     "                       edges between colours of equal luminance: on, off, or auto\n"
     "                       (on for --objective error, off for faithful)          (off)\n"
@@ -236,6 +238,7 @@ std::string json_summary(const std::string& path, const PipelineResult& r, const
         j.key("perturbed_merges").value(static_cast<std::int64_t>(e.perturbed_merges));
         j.key("star_splits").value(static_cast<std::int64_t>(e.star_splits));
         j.key("vertex_moves").value(static_cast<std::int64_t>(e.vertex_moves));
+        j.key("trades").value(static_cast<std::int64_t>(e.trades));
         j.key("stuck").value(e.stuck);
         j.key("max_merge_cost").value(cfg.pipeline.error.max_merge_cost);
         j.key("min_contrast").value(cfg.pipeline.error.min_contrast);
@@ -676,6 +679,8 @@ int parse_run_args(int argc, char** argv, RunConfig& cfg, std::string& input, st
             else if (e == "off") p.color_edges = ColorEdges::off;
             else if (e == "auto") p.color_edges = ColorEdges::automatic;
             else return usage_error(kName, "--color-edges needs on, off or auto, not '" + e + "'");
+        } else if (a == "--no-trades") {
+            p.error.trades = false;
         } else if (a == "--min-contrast") {
             rc = need_double(p.error.min_contrast, 0.0, 255.0);
         } else if (a == "--max-merge-cost") {

@@ -18,6 +18,8 @@
 
 #include "merge/merge_internal.hpp"
 
+#include "merge/error_trade_internal.hpp"
+
 #include "ccm/coverage.hpp"
 #include "ccm/error_mesh.hpp"
 #include "ccm/image.hpp"
@@ -357,6 +359,13 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
         merger.snapshot(outs[i], reports[i]);
         st = improve_vertices(outs[i], raster, image, merge_options, options, error_report);
         if (!st) return st;
+        if (options.trades) {
+            std::size_t trades = 0;  // at most one per face (docs/error-mesh.md#fixed-count-trades)
+            st = merge_detail::trade_merges_for_splits(outs[i], raster, merge_options.min_angle_deg,
+                                                       outs[i].faces.size(), trades);
+            if (!st) return st;
+            error_report.trades += trades;
+        }
     }
     error_report.cost_merges = merger.stats.merges;
     error_report.perturbed_merges = merger.stats.perturb_merges;
