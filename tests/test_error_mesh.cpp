@@ -372,6 +372,16 @@ TEST_CASE("ccm run --objective both --faces A,B,C writes a mesh per count and th
     CHECK(text.str().rfind("objective,target,faces,nrms,nrms_rgb\n", 0) == 0);
     CHECK(text.str().find("faithful,40,") != std::string::npos);
     CHECK(text.str().find("error,80,80,") != std::string::npos);
+    // --no-trades turns the fixed-count trades off (docs/error-mesh.md#fixed-count-trades).
+    const auto nt = ccm_test::run_command(ccm_test::shell_quote(CCM_EXE) + " run " +
+                                          ccm_test::shell_quote(dir + "/in.pgm") + " -o " +
+                                          ccm_test::shell_quote(dir + "/t") +
+                                          " --objective error --faces 40 --no-trades --no-images -Q");
+    REQUIRE(nt.exit_code == 0);
+    std::ifstream json(dir + "/t.json");
+    std::stringstream jtext;
+    jtext << json.rdbuf();
+    CHECK(jtext.str().find("\"trades\":0") != std::string::npos);
     // Hostile values are usage errors (exit 2), not crashes.
     for (const char* bad : {"--faces 10,,20", "--faces -3", "--objective best", "--max-merge-cost -1"}) {
         const auto b = ccm_test::run_command(ccm_test::shell_quote(CCM_EXE) + " run " +

@@ -98,6 +98,9 @@ public:
         alive_.assign(faces_.size(), 1);
         version_.assign(faces_.size(), 0);
         m_.assign(faces_.size() * stride_, 0.0);
+        std::size_t corners = 0;
+        for (const auto& face : faces_) corners += face.size();
+        edge_face_.reserve(corners + 2 * faces_.size());  // room for the chords of the trades
         half_m_.assign(stride_, 0.0);
         other_m_.assign(stride_, 0.0);
         for (std::uint32_t f = 0; f < faces_.size(); ++f) {
@@ -107,7 +110,7 @@ public:
                 edge_face_[edge_key(face[k], face[(k + 1) % face.size()])] = f;
         }
         for (std::uint32_t f = 0; f < faces_.size(); ++f) {
-            push_merges_of(f);
+            push_merges_of(f, true);
             push_split_of(f);
         }
     }
@@ -183,7 +186,9 @@ private:
         for (std::uint32_t w : out) pts_.push_back(at(w));
         return winds_once(pts_);
     }
-    void push_merges_of(std::uint32_t f) {
+    /// Queues the admissible merges of face f with its neighbours; with `once`, only those of
+    /// edges that f holds from the smaller to the larger vertex (each edge once over all faces).
+    void push_merges_of(std::uint32_t f, bool once = false) {
         const auto& face = faces_[f];
         for (std::size_t k = 0; k < face.size(); ++k) {
             std::uint32_t u = face[k], v = face[(k + 1) % face.size()];
@@ -192,6 +197,7 @@ private:
             if (it == edge_face_.end()) continue;  // the border
             std::uint32_t a = f, b = it->second;
             if (u > v) {
+                if (once) continue;
                 std::swap(u, v);
                 std::swap(a, b);
             }
