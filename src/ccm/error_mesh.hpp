@@ -12,7 +12,9 @@
 //      RE with mean colours), among the merges the convexity and angle checks of Algorithm 4 allow;
 //      when no such merge remains above the target count, the same in cost order with the paper's
 //      perturbations, then star splits (ccm/merge.hpp), so the minimal count stays reachable;
-//   4. vertex optimisation: vertices move downhill in RE (optimize_vertices), the guarantees kept.
+//   4. vertex optimisation: vertices move downhill in RE (optimize_vertices), the guarantees kept;
+//   5. at a fixed count, the cheapest merge is traded for the best chord split of another face
+//      while that lowers RE (docs/error-mesh.md#fixed-count-trades).
 //
 // SPDX-License-Identifier: MIT
 #pragma once
@@ -114,8 +116,9 @@ Status error_steiner_points(const ImageView& gray, const Pslg& graph, std::size_
 /// scale). `counts` are the target face counts, any order (empty: threshold mode with
 /// options.max_merge_cost); `outs` and `reports` get one mesh per count in the order given (a
 /// single mesh in threshold mode), each with the post-conditions of merge_convex. One merge serves
-/// every count: the faces of a smaller count are unions of those of a larger one, except where a
-/// count needed perturbations or star splits. A count below what the merge can reach gives the
+/// every count: before the vertex moves and trades each output gets on its own copy
+/// (options.vertex_sweeps, options.trades), the faces of a smaller count are unions of those of a
+/// larger one, except where a count needed perturbations or star splits. A count below what the merge can reach gives the
 /// smallest reachable mesh (MergeReport::target_reached false, error_report.stuck). Deterministic.
 /// Errors: invalid_argument (mesh as merge_convex, image size, options out of range), and those of
 /// compute_coverage on the triangles.

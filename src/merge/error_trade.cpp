@@ -186,7 +186,7 @@ private:
         for (std::uint32_t w : out) pts_.push_back(at(w));
         return winds_once(pts_);
     }
-    /// Queues the admissible merges of face f with its neighbours; with `once`, only those of
+    /// Queues the merges of face f with its neighbours across unconstrained edges; with `once`, only those of
     /// edges that f holds from the smaller to the larger vertex (each edge once over all faces).
     void push_merges_of(std::uint32_t f, bool once = false) {
         const auto& face = faces_[f];
@@ -201,7 +201,6 @@ private:
                 std::swap(u, v);
                 std::swap(a, b);
             }
-            if (!merged_polygon(a, b, u, v, merged_)) continue;
             merges_.push({ward(&m_[a * stride_], &m_[b * stride_], channels_), a, b, version_[a],
                           version_[b], u, v});
         }
@@ -209,12 +208,17 @@ private:
     bool current(const TradeMerge& m) const {
         return alive_[m.a] && alive_[m.b] && version_[m.a] == m.ver_a && version_[m.b] == m.ver_b;
     }
-    /// The cheapest current merge (left in the queue); false when there is none.
+    /// The cheapest current admissible merge (left in the queue); false when there is none.
+    /// Admissibility is checked here, not when queued: only the few merges that come to the top
+    /// need the test (one that fails stays inadmissible until a face of it changes, which
+    /// queues it again).
     bool cheapest_merge(TradeMerge& out) {
-        while (!merges_.empty() && !current(merges_.top())) merges_.pop();
-        if (merges_.empty()) return false;
-        out = merges_.top();
-        return true;
+        while (!merges_.empty()) {
+            out = merges_.top();
+            if (current(out) && merged_polygon(out.a, out.b, out.u, out.v, merged_)) return true;
+            merges_.pop();
+        }
+        return false;
     }
     /// The cheapest current merge not involving face f. Merges involving f are dropped: when the
     /// trade is made f changes (they become stale), when not the trades stop.
