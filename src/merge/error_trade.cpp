@@ -86,11 +86,71 @@ struct LargestGainFirst {  // ties: exact before bound, then by face index
     }
 };
 
+// Approximate moments for ranking chords: the pixels whose centres lie in a convex polygon,
+// each counted whole, summed per row from prefix sums (O(rows · vertices) per polygon, no
+// rasterisation). Only the order of the chords of one face uses them; the chosen chord's gain
+// is then measured exactly.
+class TradeRowSums {
+public:
+    TradeRowSums(const PolygonMoments& moments, std::int32_t width, std::int32_t height)
+        : channels_(moments.channels()), width_(width), height_(height),
+          row_(2 * static_cast<std::size_t>(channels_) * (static_cast<std::size_t>(width) + 1)) {
+        prefix_.assign(row_ * static_cast<std::size_t>(height), 0.0);
+        for (std::int32_t y = 0; y < height; ++y) {
+            for (std::int32_t c = 0; c < channels_; ++c) {
+                double* s1 = &prefix_[y * row_ + 2 * c * (width + 1)];
+                double* s2 = s1 + width + 1;
+                for (std::int32_t x = 0; x < width; ++x) {
+                    const double v = moments.sample(static_cast<std::size_t>(y) * width + x, c);
+                    s1[x + 1] = s1[x] + v;
+                    s2[x + 1] = s2[x] + v * v;
+                }
+            }
+        }
+    }
+    /// Adds the centre-sampled moments of the convex polygon pts[0..n-1] to m (stride of the
+    /// moments: Σa, Σa·I_c, Σa·I_c²).
+    void add(const Vec2* pts, std::size_t n, double* m) const {
+        double ymin = pts[0].y, ymax = pts[0].y;
+        for (std::size_t k = 1; k < n; ++k) ymin = std::min(ymin, pts[k].y), ymax = std::max(ymax, pts[k].y);
+        const std::int32_t y0 = std::max<std::int32_t>(0, static_cast<std::int32_t>(std::floor(ymin)));
+        const std::int32_t y1 = std::min<std::int32_t>(height_, static_cast<std::int32_t>(std::ceil(ymax)));
+        for (std::int32_t y = y0; y < y1; ++y) {
+            const double yc = y + 0.5;
+            double xl = 1e300, xr = -1e300;
+            for (std::size_t k = 0; k < n; ++k) {
+                const Vec2 a = pts[k], b = pts[(k + 1) % n];
+                if ((a.y <= yc) == (b.y <= yc)) continue;  // the edge does not cross the centre line
+                const double x = a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y);
+                xl = std::min(xl, x);
+                xr = std::max(xr, x);
+            }
+            if (!(xr > xl)) continue;
+            const std::int32_t x0 = std::max<std::int32_t>(0, static_cast<std::int32_t>(std::ceil(xl - 0.5)));
+            const std::int32_t x1 = std::min<std::int32_t>(width_, static_cast<std::int32_t>(std::ceil(xr - 0.5)));
+            if (x1 <= x0) continue;
+            m[0] += x1 - x0;
+            for (std::int32_t c = 0; c < channels_; ++c) {
+                const double* s1 = &prefix_[y * row_ + 2 * c * (width_ + 1)];
+                const double* s2 = s1 + width_ + 1;
+                m[1 + c] += s1[x1] - s1[x0];
+                m[1 + channels_ + c] += s2[x1] - s2[x0];
+            }
+        }
+    }
+
+private:
+    std::int32_t channels_, width_, height_;
+    std::size_t row_;
+    std::vector<double> prefix_;  // per row and channel: W + 1 sums of I, then W + 1 of I²
+};
+
 class FaceTrader {
 public:
-    FaceTrader(PolygonMesh& mesh, PolygonMoments& moments, double min_angle_deg)
+    FaceTrader(PolygonMesh& mesh, PolygonMoments& moments, double min_angle_deg, std::int32_t width,
+               std::int32_t height)
         : mesh_(mesh), moments_(moments), channels_(moments.channels()), stride_(moments.stride()),
-          bound_deg_(min_angle_deg), faces_(mesh.faces) {
+          bound_deg_(min_angle_deg), faces_(mesh.faces), rows_(moments, width, height) {
         constrained_ = mesh.constrained_edges;
         for (auto& e : constrained_)
             if (e.first > e.second) std::swap(e.first, e.second);
@@ -277,35 +337,50 @@ private:
         return corner_ok(vj, vi, ni) && corner_ok(pi, vi, vj) && corner_ok(pj, vj, vi) &&
                corner_ok(vi, vj, nj);
     }
-    /// The best admissible chord of face f (largest gain); gain 0 when there is none. One
-    /// rasterisation per admissible chord: the half with the shorter outline (the other half
-    /// is F minus it).
+    /// The best admissible chord of face f, ranked by centre-sampled moments (TradeRowSums),
+    /// with its exact gain (one rasterisation of its shorter half; the other half is F minus
+    /// it); gain 0 when there is none.
     TradeSplit evaluate_split(std::uint32_t f) {
         const auto& F = faces_[f];
         const std::size_t n = F.size();
-        const double* M = &m_[f * stride_];
         TradeSplit best{0.0, f, version_[f], 0, 0, true};
+        pts_.clear();
+        for (std::uint32_t v : F) pts_.push_back(at(v));
+        approx_f_.assign(stride_, 0.0);
+        rows_.add(pts_.data(), n, approx_f_.data());
+        double best_rank = 0.0;
         for (std::size_t i = 0; i + 2 < n; ++i) {
             for (std::size_t j = i + 2; j < n; ++j) {
                 if (!chord_ok(F, i, j)) continue;
-                pts_.clear();
-                if (2 * (j - i) <= n) {
-                    for (std::size_t k = i; k <= j; ++k) pts_.push_back(at(F[k]));
-                } else {
-                    for (std::size_t k = j; k <= i + n; ++k) pts_.push_back(at(F[k % n]));
-                }
                 std::fill(half_m_.begin(), half_m_.end(), 0.0);
-                moments_.add(pts_.data(), pts_.size(), half_m_.data());
-                for (std::size_t k = 0; k < stride_; ++k) other_m_[k] = M[k] - half_m_[k];
-                const double gain = ward(half_m_.data(), other_m_.data(), channels_);
-                if (gain > best.gain) {
-                    best.gain = gain;
+                rows_.add(pts_.data() + i, j - i + 1, half_m_.data());
+                for (std::size_t k = 0; k < stride_; ++k) other_m_[k] = approx_f_[k] - half_m_[k];
+                const double rank = ward(half_m_.data(), other_m_.data(), channels_);
+                if (rank > best_rank) {
+                    best_rank = rank;
                     best.i = static_cast<std::uint32_t>(i);
                     best.j = static_cast<std::uint32_t>(j);
                 }
             }
         }
+        if (best_rank > 0) best.gain = exact_gain(f, best.i, best.j);
         return best;
+    }
+    /// The exact gain of splitting face f along the chord between positions i < j.
+    double exact_gain(std::uint32_t f, std::size_t i, std::size_t j) {
+        const auto& F = faces_[f];
+        const std::size_t n = F.size();
+        pts_.clear();
+        if (2 * (j - i) <= n) {
+            for (std::size_t k = i; k <= j; ++k) pts_.push_back(at(F[k]));
+        } else {
+            for (std::size_t k = j; k <= i + n; ++k) pts_.push_back(at(F[k % n]));
+        }
+        std::fill(half_m_.begin(), half_m_.end(), 0.0);
+        moments_.add(pts_.data(), pts_.size(), half_m_.data());
+        const double* M = &m_[f * stride_];
+        for (std::size_t k = 0; k < stride_; ++k) other_m_[k] = M[k] - half_m_[k];
+        return ward(half_m_.data(), other_m_.data(), channels_);
     }
     /// The best current split whose gain exceeds `threshold` (left in the queue); false when
     /// there is none.
@@ -363,6 +438,8 @@ private:
     std::priority_queue<TradeSplit, std::vector<TradeSplit>, LargestGainFirst> splits_;
     std::vector<double> half_m_, other_m_;
     std::vector<std::uint32_t> merged_;
+    TradeRowSums rows_;
+    std::vector<double> approx_f_;
     mutable std::vector<Vec2> pts_;
 };
 
@@ -387,7 +464,11 @@ Status trade_merges_for_splits(PolygonMesh& mesh, PolygonMoments& moments, doubl
     const Status st = check_trade_input(mesh, moments);
     if (!st) return st;
     if (max_trades == 0 || mesh.faces.size() < 2) return Status::success();
-    FaceTrader trader(mesh, moments, min_angle_deg);
+    // The faces tile [0, W] x [0, H], so the largest coordinates are the image's size.
+    double width = 0.0, height = 0.0;
+    for (const Vec2& v : mesh.vertices) width = std::max(width, v.x), height = std::max(height, v.y);
+    FaceTrader trader(mesh, moments, min_angle_deg, static_cast<std::int32_t>(std::lround(width)),
+                      static_cast<std::int32_t>(std::lround(height)));
     trades = trader.run(max_trades);
     trader.write_back();
     return Status::success();
