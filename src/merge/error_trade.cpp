@@ -63,6 +63,7 @@ struct TradeMerge {
     std::uint32_t a, b;          // face holding u→v, face holding v→u
     std::uint32_t ver_a, ver_b;  // their versions when scored
     std::uint32_t u, v;          // u < v
+    bool exact;                  // scored from the exact moments of both faces
 };
 struct CheapestFirst {  // ties by the edge's vertex indices (a total order on distinct edges)
     bool operator()(const TradeMerge& x, const TradeMerge& y) const {
@@ -76,12 +77,15 @@ struct TradeSplit {
     double gain;
     std::uint32_t face, ver;
     std::uint32_t i, j;  // chord between positions i < j of the face's vertex list
-    bool exact;          // false: `gain` is only the bound SSE(face), the chords not evaluated
+    bool exact;          // `gain` is exact for chord i-j
+    bool ranked;         // (when not exact) i-j is the best chord by centre-sampled moments and
+                         // `gain` its sampled gain; neither: `gain` is the bound SSE(face)
 };
-struct LargestGainFirst {  // ties: exact before bound, then by face index
+struct LargestGainFirst {  // ties: exact, then ranked, then bounds, then by face index
     bool operator()(const TradeSplit& x, const TradeSplit& y) const {
         if (x.gain != y.gain) return x.gain < y.gain;
         if (x.exact != y.exact) return y.exact;
+        if (x.ranked != y.ranked) return y.ranked;
         return x.face > y.face;
     }
 };
@@ -163,8 +167,9 @@ public:
         edge_face_.reserve(corners + 2 * faces_.size());  // room for the chords of the trades
         half_m_.assign(stride_, 0.0);
         other_m_.assign(stride_, 0.0);
+        exact_.assign(faces_.size(), 0);
         for (std::uint32_t f = 0; f < faces_.size(); ++f) {
-            face_moments(faces_[f], &m_[f * stride_]);
+            approximate_moments(f);
             const auto& face = faces_[f];
             for (std::size_t k = 0; k < face.size(); ++k)
                 edge_face_[edge_key(face[k], face[(k + 1) % face.size()])] = f;
@@ -205,6 +210,20 @@ public:
     }
 
 private:
+    // Faces start with centre-sampled moments (TradeRowSums), which only order the queues; the
+    // exact ones (one rasterisation) are computed for the faces a decision is about.
+    void approximate_moments(std::uint32_t f) {
+        double* m = &m_[f * stride_];
+        std::fill(m, m + stride_, 0.0);
+        pts_.clear();
+        for (std::uint32_t v : faces_[f]) pts_.push_back(mesh_.vertices[v]);
+        rows_.add(pts_.data(), pts_.size(), m);
+    }
+    void ensure_exact(std::uint32_t f) {
+        if (exact_[f]) return;
+        face_moments(faces_[f], &m_[f * stride_]);
+        exact_[f] = 1;
+    }
     void face_moments(const std::vector<std::uint32_t>& face, double* m) {
         std::fill(m, m + stride_, 0.0);
         pts_.clear();
@@ -262,7 +281,7 @@ private:
                 std::swap(a, b);
             }
             merges_.push({ward(&m_[a * stride_], &m_[b * stride_], channels_), a, b, version_[a],
-                          version_[b], u, v});
+                          version_[b], u, v, exact_[a] && exact_[b]});
         }
     }
     bool current(const TradeMerge& m) const {
@@ -272,10 +291,20 @@ private:
     /// Admissibility is checked here, not when queued: only the few merges that come to the top
     /// need the test (one that fails stays inadmissible until a face of it changes, which
     /// queues it again).
+    /// A merge scored from approximate moments is scored again exactly when it comes to the top.
     bool cheapest_merge(TradeMerge& out) {
         while (!merges_.empty()) {
             out = merges_.top();
-            if (current(out) && merged_polygon(out.a, out.b, out.u, out.v, merged_)) return true;
+            if (current(out) && merged_polygon(out.a, out.b, out.u, out.v, merged_)) {
+                if (out.exact) return true;
+                merges_.pop();
+                ensure_exact(out.a);
+                ensure_exact(out.b);
+                out.cost = ward(&m_[out.a * stride_], &m_[out.b * stride_], channels_);
+                out.exact = true;
+                merges_.push(out);
+                continue;
+            }
             merges_.pop();
         }
         return false;
@@ -326,7 +355,7 @@ private:
     }
     void push_split_of(std::uint32_t f) {
         if (faces_[f].size() < 4) return;  // a triangle has no chord
-        splits_.push({sse_bound(f), f, version_[f], 0, 0, false});
+        splits_.push({sse_bound(f), f, version_[f], 0, 0, false, false});
     }
     /// Whether the chord between positions i < j of face F keeps its four new corners valid.
     bool chord_ok(const std::vector<std::uint32_t>& F, std::size_t i, std::size_t j) const {
@@ -343,7 +372,7 @@ private:
     TradeSplit evaluate_split(std::uint32_t f) {
         const auto& F = faces_[f];
         const std::size_t n = F.size();
-        TradeSplit best{0.0, f, version_[f], 0, 0, true};
+        TradeSplit best{0.0, f, version_[f], 0, 0, false, true};
         pts_.clear();
         for (std::uint32_t v : F) pts_.push_back(at(v));
         approx_f_.assign(stride_, 0.0);
@@ -363,11 +392,14 @@ private:
                 }
             }
         }
-        if (best_rank > 0) best.gain = exact_gain(f, best.i, best.j);
+        best.gain = best_rank;  // measured exactly when it comes to the top
+        best.exact = false;
+        best.ranked = true;
         return best;
     }
     /// The exact gain of splitting face f along the chord between positions i < j.
     double exact_gain(std::uint32_t f, std::size_t i, std::size_t j) {
+        ensure_exact(f);
         const auto& F = faces_[f];
         const std::size_t n = F.size();
         pts_.clear();
@@ -390,10 +422,15 @@ private:
             if (!(out.gain > threshold)) return false;  // bounds too: nothing better below
             if (!alive_[out.face] || version_[out.face] != out.ver) {
                 splits_.pop();
+            } else if (!out.exact && !out.ranked) {
+                splits_.pop();
+                const TradeSplit ranked = evaluate_split(out.face);
+                if (ranked.gain > 0) splits_.push(ranked);
             } else if (!out.exact) {
                 splits_.pop();
-                const TradeSplit exact = evaluate_split(out.face);
-                if (exact.gain > 0) splits_.push(exact);
+                out.gain = exact_gain(out.face, out.i, out.j);
+                out.exact = true;
+                if (out.gain > 0) splits_.push(out);
             } else {
                 return true;
             }
@@ -412,6 +449,8 @@ private:
         faces_[s.face] = std::move(first);
         faces_.push_back(std::move(second));
         alive_.push_back(1);
+        exact_.push_back(1);
+        exact_[s.face] = 1;
         version_.push_back(0);
         ++version_[s.face];
         m_.resize(m_.size() + stride_, 0.0);
@@ -431,6 +470,7 @@ private:
     std::vector<std::vector<std::uint32_t>> faces_;
     std::vector<std::uint8_t> alive_;
     std::vector<std::uint32_t> version_;
+    std::vector<std::uint8_t> exact_;  // m_ of the slot is exact (else centre-sampled)
     std::vector<double> m_;  // moments per face slot
     std::unordered_map<std::uint64_t, std::uint32_t> edge_face_;  // directed edge -> face slot
     std::vector<std::pair<std::uint32_t, std::uint32_t>> constrained_;  // (a < b), sorted
