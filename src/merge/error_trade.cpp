@@ -6,8 +6,12 @@
 // Both sides of a trade are measured with the model the merge is ordered by (merge_error.cpp):
 // with mean colours, merging faces A and B raises RE by Ward's |A||B|/(|A|+|B|)·|c_A − c_B|²,
 // and splitting a face F into A and B lowers it by the same expression of its halves (it is
-// SSE(F) − SSE(A) − SSE(B)). The moments come from exact rasterisations (PolygonMoments): one per
-// face at the start, one half per candidate chord (the other half is F minus it).
+// SSE(F) − SSE(A) − SSE(B)). Every decision uses exact moments (PolygonMoments rasterisations):
+// a trade is made only when the exact gain exceeds the exact cost, so RE falls with each one.
+// The queues are ordered from cheaper moments first: every face starts with the moments of the
+// pixels whose centres it contains (TradeRowSums, row prefix sums), a face's chords are ranked
+// by those, and the exact moments of a face, of a merge's cost and of a chord's gain are computed
+// only when its entry comes to the top of its queue (lazy re-scoring).
 //
 // Why the guarantees hold. A merge removes one unconstrained edge u-v shared by two strictly
 // convex faces (two convex polygons share at most one edge); the merged corners at u and v are
