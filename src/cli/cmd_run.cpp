@@ -77,6 +77,8 @@ const char* const kHelpRun =
     "                       triangles per face of the largest count             (4.5)\n"
     "  --min-contrast C     error objective: leave out of G the segments whose two sides\n"
     "                       differ by less than C gray levels (listed in PREFIX.json)  (0)\n"
+    "  --no-trades          error objective at --faces N: no trades of the cheapest merge\n"
+    "                       for the best split of a face while they lower the error\n"
     "  --color-edges E      colour input: LSD on the colour gradient (Di Zenzo) to find\n"
     "                       edges between colours of equal luminance: on, off, or auto\n"
     "                       (on for --objective error, off for faithful)          (off)\n"
@@ -223,6 +225,7 @@ void write_error_merge_json(const PipelineResult& r, const RunConfig& cfg, JsonW
     j.key("perturbed_merges").value(static_cast<std::int64_t>(e.perturbed_merges));
     j.key("star_splits").value(static_cast<std::int64_t>(e.star_splits));
     j.key("vertex_moves").value(static_cast<std::int64_t>(e.vertex_moves));
+    j.key("trades").value(static_cast<std::int64_t>(e.trades));
     j.key("stuck").value(e.stuck);
     j.key("max_merge_cost").value(cfg.pipeline.error.max_merge_cost);
     j.key("min_contrast").value(cfg.pipeline.error.min_contrast);
@@ -657,6 +660,7 @@ struct RunFlag {
 const RunFlag kRunFlags[] = {
     {"--no-perturb", [](RunConfig& c) { c.pipeline.merge.perturb = false; }},
     {"--no-images", [](RunConfig& c) { c.images = false; }},
+    {"--no-trades", [](RunConfig& c) { c.pipeline.error.trades = false; }},
     {"--no-validate", [](RunConfig& c) { c.pipeline.validate = false; }},
     {"--validate", [](RunConfig& c) { c.pipeline.validate = true; }},
     {"-Q", [](RunConfig& c) { c.quiet = true; }},
