@@ -486,6 +486,15 @@ TEST_CASE("write_image by extension, atomically, and load_image reads it back", 
     std::vector<std::uint8_t> bytes;
     REQUIRE(ccm::read_file(dir + "/t.txt", bytes).ok());
     CHECK(std::string(bytes.begin(), bytes.end()) == "second");
+    CHECK_FALSE(file_exists(dir + "/t.txt.tmp"));
+    // A directory in the way (not empty, so nothing removes it) is an io_error naming the path,
+    // and the temporary file does not stay behind.
+    REQUIRE(ccm_test::run_command("mkdir -p " + ccm_test::shell_quote(dir + "/busy.png/inside")).exit_code == 0);
+    const ccm::Status u = ccm::write_image(img.view(), dir + "/busy.png");
+    CHECK(u.code == ccm::StatusCode::io_error);
+    CHECK(contains(u.message, "busy.png"));
+    CHECK_FALSE(file_exists(dir + "/busy.png.tmp"));
+    CHECK(file_exists(dir + "/busy.png/inside"));
     REQUIRE(ccm::write_file(dir + "/empty", nullptr, 0).ok());
     REQUIRE(ccm::read_file(dir + "/empty", bytes).ok());
     CHECK(bytes.empty());

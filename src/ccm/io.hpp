@@ -25,8 +25,11 @@ namespace ccm {
 
 /// Whole file into `bytes`. io_error names the path and the OS reason.
 Status read_file(const std::string& path, std::vector<std::uint8_t>& bytes);
-/// Write `size` bytes to `path`, replacing it. Written to "path.tmp" first and renamed, so a failed
-/// write never leaves a half file under the real name.
+/// Write `size` bytes to `path`, replacing it. Written to "path.tmp" first, then the old `path` is
+/// removed and "path.tmp" renamed to it, so a failed write never leaves a half file under the
+/// real name and a reader sees the old file, for an instant no file, or the whole new one.
+/// (Removing first is what makes replacing a file as fast as creating one on ext4,
+/// docs/render-io.md#output-files.)
 Status write_file(const std::string& path, const void* data, std::size_t size);
 inline Status write_file(const std::string& path, const std::string& text) {
     return write_file(path, text.data(), text.size());

@@ -76,6 +76,16 @@ Status write_file(const std::string& path, const void* data, std::size_t size) {
         std::remove(tmp.c_str());
         return Status::error(StatusCode::io_error, tmp + ": write error (" + os_reason(err) + ")");
     }
+    // Remove the old file first, so that the rename creates the name instead of replacing a
+    // file: ext4 (mount option auto_da_alloc, the default) answers a rename over an existing
+    // file by writing the new file's data out at once, which cost 3-7 ms a file, a fifth of a
+    // small `ccm run` (docs/render-io.md#output-files). What a reader of `path` can see is
+    // unchanged except for one instant: the old file, then no file between the removal and
+    // the rename, then the complete new one; never a part-written file. (Durability after a
+    // power loss was never promised: there is no fsync.) A removal that fails (no old file,
+    // or one we may not remove) is left for rename to report; like std::remove, this also
+    // takes away an empty directory of that name, which rename would have refused.
+    std::remove(path.c_str());
     errno = 0;
     if (std::rename(tmp.c_str(), path.c_str()) != 0) {
         err = errno;
