@@ -166,8 +166,8 @@ TEST_CASE("PNG round trip of larger random and structured images (multi-block de
 }
 
 TEST_CASE("PNG of several IDAT chunks: each at most 1 MiB with its length and CRC right", "[io][png]") {
-    // Random samples do not compress: about 3.3 MB of zlib stream, framed in place into 1 MiB
-    // IDAT chunks (io/png.cpp); stb does not check CRCs, so they are checked here.
+    // Random samples do not compress: about 3.3 MB of zlib stream, in IDAT chunks of at most
+    // 1 MiB (io/png.cpp); stb does not check CRCs, so they are checked here.
     const ccm::Image noisy = make_image(1100, 1000, 3, ccm::SampleType::u8, Content::random, 4242);
     for (const int level : {1, 6}) {
         std::vector<std::uint8_t> png;
@@ -177,7 +177,7 @@ TEST_CASE("PNG of several IDAT chunks: each at most 1 MiB with its length and CR
             return (std::uint32_t{png[at]} << 24) | (std::uint32_t{png[at + 1]} << 16) |
                    (std::uint32_t{png[at + 2]} << 8) | png[at + 3];
         };
-        std::size_t at = 8, idat_chunks = 0, full_chunks = 0;
+        std::size_t at = 8, idat_chunks = 0;
         std::string last;
         while (at + 12 <= png.size()) {
             const std::uint32_t n = be32(at);
@@ -187,14 +187,12 @@ TEST_CASE("PNG of several IDAT chunks: each at most 1 MiB with its length and CR
             if (last == "IDAT") {
                 ++idat_chunks;
                 CHECK(n <= (1u << 20));
-                if (n == (1u << 20)) ++full_chunks;
             }
             at += 12 + n;
         }
         CHECK(at == png.size());
         CHECK(last == "IEND");
         CHECK(idat_chunks >= 3);
-        CHECK(full_chunks == idat_chunks - 1);  // every chunk but the last is full
     }
 }
 
@@ -218,7 +216,7 @@ TEST_CASE("PNG round trips under every compressor setting (LZ77 and block edge c
         for (const Content content : {Content::random, Content::smooth, Content::few_values, Content::flat}) {
             const ccm::Image img = make_image(211, 173, 3, ccm::SampleType::u8, content, seed++);
             std::vector<std::uint8_t> png;
-            REQUIRE(ccm::detail::encode_png_with(img.view(), o, png).ok());
+            REQUIRE(ccm::detail::encode_png_with(img.view(), o, 1, png).ok());
             INFO("chain " << st.chain << " lazy " << st.lazy << " content " << static_cast<int>(content));
             require_same(decode(png), img);
         }
@@ -231,7 +229,7 @@ TEST_CASE("PNG round trips under every compressor setting (LZ77 and block edge c
             for (auto& b : pattern) b = static_cast<std::uint8_t>(rng.below(7));
             for (std::size_t i = 0; i < img.bytes.size(); ++i) img.bytes[i] = pattern[i % pattern.size()];
             std::vector<std::uint8_t> png;
-            REQUIRE(ccm::detail::encode_png_with(img.view(), o, png).ok());
+            REQUIRE(ccm::detail::encode_png_with(img.view(), o, 1, png).ok());
             INFO("chain " << st.chain << " lazy " << st.lazy << " period " << period);
             require_same(decode(png), img);
         }
@@ -304,6 +302,18 @@ TEST_CASE("zlib stream round trips, including long runs of deferred matches", "[
     // Running checksums equal one-shot ones.
     const std::uint32_t part = ccm::detail::crc32(noise.data(), 1000);
     CHECK(ccm::detail::crc32(noise.data() + 1000, noise.size() - 1000, part) == ccm::detail::crc32(noise.data(), noise.size()));
+    // Adler-32 of pieces combined equals the one-shot checksum, for every way to cut.
+    for (const std::size_t cut : {std::size_t{0}, std::size_t{1}, std::size_t{5551}, std::size_t{5552},
+                                  std::size_t{65521}, noise.size() - 1, noise.size()}) {
+        const std::uint32_t head = ccm::detail::adler32(noise.data(), cut);
+        const std::uint32_t tail = ccm::detail::adler32(noise.data() + cut, noise.size() - cut);
+        INFO("cut at " << cut);
+        CHECK(ccm::detail::adler32_combine(head, tail, noise.size() - cut) ==
+              ccm::detail::adler32(noise.data(), noise.size()));
+    }
+    const std::uint32_t big = ccm::detail::adler32(staircases.data(), staircases.size());
+    CHECK(ccm::detail::adler32_combine(big, big, staircases.size()) ==
+          ccm::detail::adler32(staircases.data(), staircases.size(), big));
     const std::uint32_t apart = ccm::detail::adler32(noise.data(), 12345);
     CHECK(ccm::detail::adler32(noise.data() + 12345, noise.size() - 12345, apart) ==
           ccm::detail::adler32(noise.data(), noise.size()));
@@ -361,6 +371,58 @@ TEST_CASE("PNG levels 1..9 give the same pixels; higher levels are not larger on
         CHECK(ccm::encode_png(camera.view(), bad, png).code == ccm::StatusCode::invalid_argument);
         CHECK(png.empty());
     }
+}
+
+// Rows of the four contents in seeded order, so that the encoder's bands (about 256 KiB of
+// scanlines each, io/png.cpp) see different data and band edges fall inside runs and matches.
+ccm::Image make_mixed_image(std::int32_t w, std::int32_t h, std::int32_t c, ccm::SampleType type, std::uint64_t seed) {
+    ccm::Image img;
+    REQUIRE(img.resize(w, h, c, type).ok());
+    SplitMix64 rng{seed};
+    const Content kinds[] = {Content::random, Content::smooth, Content::few_values, Content::flat};
+    const std::size_t row_bytes = static_cast<std::size_t>(w) * c * ccm::sample_bytes(type);
+    for (std::int32_t y = 0; y < h;) {
+        const std::int32_t run = std::min<std::int32_t>(h - y, 1 + static_cast<std::int32_t>(rng.below(97)));
+        const ccm::Image part = make_image(w, run, c, type, kinds[rng.below(4)], rng.next());
+        std::memcpy(img.bytes.data() + static_cast<std::size_t>(y) * row_bytes, part.bytes.data(), part.bytes.size());
+        y += run;
+    }
+    return img;
+}
+
+TEST_CASE("PNG bytes are the same for every thread count at every level, and the pixels round-trip", "[io][png][threads]") {
+    std::uint64_t seed = 777;
+    struct Shape {
+        std::int32_t w, h, c;
+        ccm::SampleType type;
+    };
+    // Several bands of 8-bit gray and 16-bit RGBA rows, rows of 3 bytes (tens of thousands of
+    // rows a band), and one wide row (a single band).
+    const Shape shapes[] = {{1000, 700, 1, ccm::SampleType::u8}, {150, 500, 4, ccm::SampleType::u16},
+                            {2, 120000, 1, ccm::SampleType::u8}, {70000, 1, 3, ccm::SampleType::u8}};
+    for (int level = 1; level <= 9; ++level)
+        for (const Shape& shape : shapes) {
+            const ccm::Image img = make_mixed_image(shape.w, shape.h, shape.c, shape.type, seed++);
+            std::vector<std::uint8_t> one;
+            ccm::PngOptions options;
+            options.level = level;
+            REQUIRE(ccm::encode_png(img.view(), options, one).ok());
+            INFO("level " << level << ", " << shape.w << "x" << shape.h << "x" << shape.c);
+            require_same(decode(one), img);
+            for (const int threads : {2, 3, 7}) {
+                options.threads = threads;
+                std::vector<std::uint8_t> many;
+                REQUIRE(ccm::encode_png(img.view(), options, many).ok());
+                INFO("threads " << threads);
+                CHECK(many == one);
+            }
+        }
+    ccm::PngOptions no_threads;
+    no_threads.threads = 0;
+    const ccm::Image img = make_image(5, 5, 1, ccm::SampleType::u8, Content::random, 1);
+    std::vector<std::uint8_t> png{1, 2, 3};
+    CHECK(ccm::encode_png(img.view(), no_threads, png).code == ccm::StatusCode::invalid_argument);
+    CHECK(png.empty());
 }
 
 TEST_CASE("PNG encoder is deterministic and respects strides; floats go through to_u8", "[io][png]") {

@@ -67,11 +67,22 @@ Status encode_png(const ImageView& image, std::vector<std::uint8_t>& out);
 constexpr int kDefaultPngLevel = 1;
 /// PNG at `level` (1..9; anything else is invalid_argument).
 Status encode_png(const ImageView& image, int level, std::vector<std::uint8_t>& out);
+/// Settings of the PNG encoder.
+struct PngOptions {
+    int level = kDefaultPngLevel;  ///< 1..9, as above
+    /// Threads, >= 1 (else invalid_argument). The image is compressed in bands of rows of about
+    /// 256 KiB, each on its own (docs/render-io.md#png), so the file is the same, byte for byte,
+    /// for every count.
+    int threads = 1;
+};
+Status encode_png(const ImageView& image, const PngOptions& options, std::vector<std::uint8_t>& out);
 /// Encode by the extension of `path` (.png, .pgm, .ppm, .pnm; case-insensitive) and write it.
 /// invalid_argument for any other extension.
 Status write_image(const ImageView& image, const std::string& path);
 /// The same with the PNG level for .png paths (ignored for PNM).
 Status write_image(const ImageView& image, const std::string& path, int png_level);
+/// The same with the PNG encoder's settings for .png paths (ignored for PNM).
+Status write_image(const ImageView& image, const std::string& path, const PngOptions& png);
 /// Encode by a format name ("png", "pgm", "ppm", "pnm") into memory (used for "-" = stdout).
 /// "pgm" always writes gray (colour input becomes to_gray luma), "ppm" always colour (gray input
 /// is replicated into R, G, B), "pnm" and "png" keep the channels (PNM drops alpha). Case-insensitive.

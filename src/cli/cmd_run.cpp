@@ -337,13 +337,13 @@ Status write_outputs(const std::string& prefix, const std::string& path, const I
                                      ropt, rec);
         if (!st) return st;
         r.coverage = Coverage{};
-        st = write_image(rec.view(), prefix + ".png", cfg.png_level);
+        st = write_image(rec.view(), prefix + ".png", PngOptions{cfg.png_level, cfg.pipeline.threads});
         if (!st) return st;
     }
     Image overlay;
     st = render_overlay(img.view(), r.polygons, OverlayOptions{}, overlay);
     if (!st) return st;
-    return write_image(overlay.view(), prefix + "-overlay.png", cfg.png_level);
+    return write_image(overlay.view(), prefix + "-overlay.png", PngOptions{cfg.png_level, cfg.pipeline.threads});
 }
 
 // printf into a string (the report of an image is printed as one piece, in order, also with

@@ -85,4 +85,16 @@ std::uint32_t adler32(const std::uint8_t* data, std::size_t size, std::uint32_t 
     return (b << 16) | a;
 }
 
+std::uint32_t adler32_combine(std::uint32_t adler_a, std::uint32_t adler_b, std::uint64_t size_b) noexcept {
+    // adler32 keeps a = 1 + the byte sum and b = the sum of the running a after each byte. For
+    // A followed by B (n = |B| bytes): a = a_A + a_B - 1, and the bytes of A, which sum to
+    // a_A - 1, are also in the n running sums of B's bytes: b = b_A + b_B + n (a_A - 1), mod 65521.
+    constexpr std::uint64_t kMod = 65521;
+    const std::uint64_t a_a = adler_a & 0xFFFFu, b_a = adler_a >> 16;
+    const std::uint64_t a_b = adler_b & 0xFFFFu, b_b = adler_b >> 16;
+    const std::uint64_t a = (a_a + a_b + kMod - 1) % kMod;
+    const std::uint64_t b = (b_a + b_b + (size_b % kMod) * ((a_a + kMod - 1) % kMod)) % kMod;
+    return static_cast<std::uint32_t>((b << 16) | a);
+}
+
 }  // namespace ccm::detail

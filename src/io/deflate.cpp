@@ -541,8 +541,8 @@ inline int common_length(const std::uint8_t* a, const std::uint8_t* b, int start
     return n;
 }
 
-void compress_fast(const std::uint8_t* data, std::size_t size, BitWriter& w, const Codes& fixed, bool dynamic,
-                   std::size_t row_distance, Symbol* symbols) {
+void compress_fast(const std::uint8_t* data, std::size_t size, bool last, BitWriter& w, const Codes& fixed,
+                   bool dynamic, std::size_t row_distance, Symbol* symbols) {
     if (row_distance > static_cast<std::size_t>(kWindow)) row_distance = 0;
     constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
     std::vector<std::uint32_t> table(std::size_t{1} << kFastHashBits, kEmpty);
@@ -599,29 +599,13 @@ void compress_fast(const std::uint8_t* data, std::size_t size, BitWriter& w, con
             }
         }
     }
-    write_block(w, symbols, count, data + block_start, size - block_start, true, fixed, dynamic);
+    write_block(w, symbols, count, data + block_start, size - block_start, last, fixed, dynamic);
 }
 
-}  // namespace
-
-void zlib_compress(const std::uint8_t* data, std::size_t size, std::vector<std::uint8_t>& out,
-                   const DeflateOptions& options) {
-    // CMF 0x78: deflate with a 32 KiB window; FLG 0x9C: default level, no dictionary, and
-    // (CMF * 256 + FLG) % 31 == 0.
-    out.push_back(0x78);
-    out.push_back(0x9C);
-    const Codes fixed = fixed_codes();
-    BitWriter w(out);
-    // A fixed buffer with a count: push_back's capacity check is measurable in this loop.
-    std::vector<Symbol> symbol_buffer(kBlockSymbols + 2);
-    Symbol* const symbols = symbol_buffer.data();
-    if (options.fast) {
-        compress_fast(data, size, w, fixed, options.dynamic_huffman, options.row_distance, symbols);
-        w.finish();
-        const std::uint32_t adler = adler32(data, size);
-        for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(adler >> shift));
-        return;
-    }
+// Levels 2..9: hash chains with lazy matching (the header of this file). Writes every block, the
+// last one with BFINAL when `last`.
+void compress_chained(const std::uint8_t* data, std::size_t size, bool last, BitWriter& w, const Codes& fixed,
+                      const DeflateOptions& options, Symbol* symbols) {
     MatchFinder finder(data, size, options);
     std::size_t count = 0;
     const int lazy = std::clamp(options.lazy_length, 0, kMaxMatch);
@@ -677,8 +661,40 @@ void zlib_compress(const std::uint8_t* data, std::size_t size, std::vector<std::
     }
     // No match can still be deferred here: one is deferred only with at least two bytes to go,
     // and a match found at the next position covers at least three.
-    write_block(w, symbols, count, data + block_start, size - block_start, true, fixed, options.dynamic_huffman);
+    write_block(w, symbols, count, data + block_start, size - block_start, last, fixed, options.dynamic_huffman);
+}
+
+}  // namespace
+
+void deflate_piece(const std::uint8_t* data, std::size_t size, bool last, std::vector<std::uint8_t>& out,
+                   const DeflateOptions& options) {
+    const Codes fixed = fixed_codes();
+    BitWriter w(out);
+    // A fixed buffer with a count: push_back's capacity check is measurable in this loop.
+    std::vector<Symbol> symbol_buffer(kBlockSymbols + 2);
+    Symbol* const symbols = symbol_buffer.data();
+    if (options.fast)
+        compress_fast(data, size, last, w, fixed, options.dynamic_huffman, options.row_distance, symbols);
+    else
+        compress_chained(data, size, last, w, fixed, options, symbols);
+    if (!last) {
+        // The sync flush: an empty stored block (BFINAL 0, BTYPE 00, then LEN 0 and NLEN
+        // 0xFFFF on a byte boundary, RFC 1951 section 3.2.4) ends the piece on a byte boundary.
+        w.put(0, 3);
+        w.align();
+        w.put(0x0000, 16);
+        w.put(0xFFFF, 16);
+    }
     w.finish();
+}
+
+void zlib_compress(const std::uint8_t* data, std::size_t size, std::vector<std::uint8_t>& out,
+                   const DeflateOptions& options) {
+    // CMF 0x78: deflate with a 32 KiB window; FLG 0x9C: default level, no dictionary, and
+    // (CMF * 256 + FLG) % 31 == 0.
+    out.push_back(0x78);
+    out.push_back(0x9C);
+    deflate_piece(data, size, true, out, options);
     const std::uint32_t adler = adler32(data, size);
     for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(adler >> shift));
 }

@@ -17,6 +17,10 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t size, std::uint32_t cr
 /// start with 1.
 std::uint32_t adler32(const std::uint8_t* data, std::size_t size, std::uint32_t adler = 1) noexcept;
 
+/// The Adler-32 of A followed by B from adler32(A), adler32(B) and B's length, so that pieces
+/// checked on their own (in parallel) give the checksum of the whole.
+std::uint32_t adler32_combine(std::uint32_t adler_a, std::uint32_t adler_b, std::uint64_t size_b) noexcept;
+
 }  // namespace ccm::detail
 
 #include <vector>
@@ -47,6 +51,13 @@ struct DeflateOptions {
 /// 2..9 search hash chains of growing length; 6 is the chain search of the defaults above.
 DeflateOptions png_deflate_options(int level);
 
+/// Appends raw deflate blocks (RFC 1951) for data[0..size) to `out`, starting on a byte
+/// boundary; no match reaches before `data`. With `last`, the final block has BFINAL set;
+/// otherwise the piece ends with an empty stored block (a "sync flush"), so it ends on a byte
+/// boundary and another piece compressed on its own can follow it in the same stream.
+void deflate_piece(const std::uint8_t* data, std::size_t size, bool last, std::vector<std::uint8_t>& out,
+                   const DeflateOptions& options);
+
 /// Appends a complete zlib stream (RFC 1950: header, deflate data per RFC 1951, Adler-32) that
 /// decompresses to `data[0..size)`. LZ77 with hash chains over a 32 KiB window, then each block
 /// is written stored, with the fixed Huffman codes, or with its own dynamic codes, whichever is
@@ -65,7 +76,9 @@ namespace ccm::detail {
 /// the output would exceed `max_size` bytes.
 bool zlib_decompress(const std::uint8_t* data, std::size_t size, std::size_t max_size, std::vector<std::uint8_t>& out);
 
-/// encode_png (ccm/io.hpp) with explicit compressor settings (benchmarks, tests).
-Status encode_png_with(const ImageView& image, const DeflateOptions& options, std::vector<std::uint8_t>& out);
+/// encode_png (ccm/io.hpp) with explicit compressor settings (benchmarks, tests) on `threads`
+/// threads (>= 1).
+Status encode_png_with(const ImageView& image, const DeflateOptions& options, int threads,
+                       std::vector<std::uint8_t>& out);
 
 }  // namespace ccm::detail

@@ -8,6 +8,7 @@
 
 #include "ccm/io.hpp"
 
+#include "ccm/detail/parallel.hpp"
 #include "io/io_internal.hpp"
 
 #include <algorithm>
@@ -179,11 +180,93 @@ Status encode_png(const ImageView& image, int level, std::vector<std::uint8_t>& 
         return Status::error(StatusCode::invalid_argument,
                              "PNG encoder: level " + std::to_string(level) + " is outside 1..9");
     }
-    return detail::encode_png_with(image, detail::png_deflate_options(level), out);
+    return detail::encode_png_with(image, detail::png_deflate_options(level), 1, out);
 }
 
-Status detail::encode_png_with(const ImageView& image, const DeflateOptions& options, std::vector<std::uint8_t>& out) {
+Status encode_png(const ImageView& image, const PngOptions& options, std::vector<std::uint8_t>& out) {
+    if (options.level < 1 || options.level > 9 || options.threads < 1) {
+        out.clear();
+        return Status::error(StatusCode::invalid_argument,
+                             "PNG encoder: level " + std::to_string(options.level) + " is outside 1..9 or threads " +
+                                 std::to_string(options.threads) + " is below 1");
+    }
+    return detail::encode_png_with(image, detail::png_deflate_options(options.level), options.threads, out);
+}
+
+namespace {
+
+// The image is filtered and compressed in bands of whole rows, about kPngBandBytes of filtered
+// scanlines each, every band on its own (its matches never reach into the band before), so
+// bands can run on any thread and the file does not depend on the thread count. 256 KiB: on the
+// 26 PNGs `ccm run` writes for the 13 photos the files grow by 0.5 % in all against one band for
+// the whole image (1.1 % with 128 KiB), and a band's data stays in the core's cache between
+// filtering and compressing.
+constexpr std::size_t kPngBandBytes = std::size_t{1} << 18;
+
+// Per-thread memory of the band encoder: the band's filtered scanlines and, for 16-bit images,
+// the current and the previous row in PNG's big-endian byte order.
+struct PngBandScratch {
+    std::vector<std::uint8_t> filtered, row, up;
+};
+
+// One band's part of the zlib stream, framed as IDAT chunks (all but the last band), with the
+// Adler-32 and length of its filtered scanlines.
+struct PngBand {
+    std::vector<std::uint8_t> chunks;
+    std::uint32_t adler = 1;
+    std::size_t size = 0;
+};
+
+// Row y as PNG stores it (section 7.1): 8-bit rows are the image's own bytes; 16-bit samples are
+// written big-endian into `scratch` (row_bytes long).
+const std::uint8_t* png_scanline(const ImageView& image, std::size_t y, std::size_t row_bytes,
+                                 std::vector<std::uint8_t>& scratch) {
+    const std::uint8_t* src = image.row(static_cast<std::int32_t>(y));
+    if (image.type != SampleType::u16) return src;
+    for (std::size_t i = 0; i < row_bytes; i += 2) {
+        std::uint16_t v;
+        std::memcpy(&v, src + i, 2);
+        scratch[i] = static_cast<std::uint8_t>(v >> 8);
+        scratch[i + 1] = static_cast<std::uint8_t>(v & 0xFFu);
+    }
+    return scratch.data();
+}
+
+// Rows [y0, y1) filtered into dst: per row a filter-type byte, then the row filtered with the
+// type of the lowest score (section 7.3, 12.8); ties keep the lower type.
+void filter_band(const ImageView& image, std::size_t y0, std::size_t y1, std::size_t row_bytes, std::size_t bpp,
+                 std::size_t sample_step, PngBandScratch& scratch, std::uint8_t* dst) {
+    scratch.row.resize(row_bytes);
+    scratch.up.assign(row_bytes, 0);
+    const std::uint8_t* up = y0 > 0 ? png_scanline(image, y0 - 1, row_bytes, scratch.up) : scratch.up.data();
+    for (std::size_t y = y0; y < y1; ++y, dst += row_bytes + 1) {
+        const std::uint8_t* row = png_scanline(image, y, row_bytes, scratch.row);
+        std::uint64_t cost[5];
+        if (sample_step == 1)
+            filter_costs(row, up, row_bytes, bpp, cost);
+        else
+            sampled_filter_costs(row, up, row_bytes, bpp, sample_step, cost);
+        int best = 0;
+        for (int t = 1; t < 5; ++t)
+            if (cost[t] < cost[best]) best = t;
+        dst[0] = static_cast<std::uint8_t>(best);
+        filter_row(best, row, up, row_bytes, bpp, dst + 1);
+        if (image.type == SampleType::u16) {
+            // The converted row becomes the next row's `up`: swap the buffers, not the bytes.
+            scratch.row.swap(scratch.up);
+            up = scratch.up.data();
+        } else {
+            up = row;
+        }
+    }
+}
+
+}  // namespace
+
+Status detail::encode_png_with(const ImageView& image, const DeflateOptions& options, int threads,
+                               std::vector<std::uint8_t>& out) {
     out.clear();
+    if (threads < 1) return Status::error(StatusCode::invalid_argument, "PNG encoder: threads must be >= 1");
     Limits any;
     any.max_pixels = std::numeric_limits<std::int64_t>::max();
     any.max_dimension = std::numeric_limits<std::int32_t>::max();
@@ -193,7 +276,7 @@ Status detail::encode_png_with(const ImageView& image, const DeflateOptions& opt
         Image u8;
         s = to_u8(image, u8);
         if (!s) return s;
-        return encode_png_with(u8.view(), options, out);
+        return encode_png_with(u8.view(), options, threads, out);
     }
     const std::size_t w = static_cast<std::size_t>(image.width), h = static_cast<std::size_t>(image.height);
     const std::size_t nc = static_cast<std::size_t>(image.channels);
@@ -203,43 +286,7 @@ Status detail::encode_png_with(const ImageView& image, const DeflateOptions& opt
     if (row_bytes + 1 > (std::numeric_limits<std::size_t>::max() - 1) / h)
         return Status::error(StatusCode::limit_exceeded, "PNG encoder input: image too large to encode");
 
-    // Filtered scanlines: a filter-type byte, then the row (section 7.3). Every byte is written
-    // below, so the buffer is not zeroed first (a pass over fresh memory saved).
-    const std::size_t filtered_size = (row_bytes + 1) * h;
-    std::unique_ptr<std::uint8_t[]> filtered(new std::uint8_t[filtered_size]);
-    std::vector<std::uint8_t> raw(row_bytes), up(row_bytes, 0);
-    for (std::size_t y = 0; y < h; ++y) {
-        const std::uint8_t* src = image.row(static_cast<std::int32_t>(y));
-        if (sixteen) {
-            // PNG samples are big-endian (section 7.1).
-            for (std::size_t i = 0; i < w * nc; ++i) {
-                std::uint16_t v;
-                std::memcpy(&v, src + 2 * i, 2);
-                raw[2 * i] = static_cast<std::uint8_t>(v >> 8);
-                raw[2 * i + 1] = static_cast<std::uint8_t>(v & 0xFFu);
-            }
-        } else {
-            std::memcpy(raw.data(), src, row_bytes);
-        }
-        std::uint64_t cost[5];
-        const std::size_t step = static_cast<std::size_t>(std::max(1, options.filter_sample_step));
-        if (step == 1)
-            filter_costs(raw.data(), up.data(), row_bytes, bpp, cost);
-        else
-            sampled_filter_costs(raw.data(), up.data(), row_bytes, bpp, step, cost);
-        int best = 0;
-        for (int t = 1; t < 5; ++t)
-            if (cost[t] < cost[best]) best = t;  // strict: ties keep the lower filter type
-        std::uint8_t* dst = filtered.get() + y * (row_bytes + 1);
-        dst[0] = static_cast<std::uint8_t>(best);
-        filter_row(best, raw.data(), up.data(), row_bytes, bpp, dst + 1);
-        up.swap(raw);
-    }
-
     static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-    // Room for a stream of half the raw size with its chunk framing: enough for most pictures
-    // (untouched capacity costs no memory), so neither the stream nor the framing reallocates.
-    out.reserve(filtered_size / 2 + 64 + 12 * (filtered_size / 2 / kIdatChunk + 2));
     out.insert(out.end(), kSignature, kSignature + 8);
     std::uint8_t ihdr[13];
     for (int i = 0; i < 4; ++i) {
@@ -254,14 +301,48 @@ Status detail::encode_png_with(const ImageView& image, const DeflateOptions& opt
     ihdr[12] = 0;  // no interlace
     write_chunk(out, "IHDR", ihdr, sizeof ihdr);
 
-    // The zlib stream goes straight after IHDR and is then cut into IDAT chunks in place, so
-    // the file is never held twice (a smaller peak).
+    // Bands of whole rows, compressed on their own and joined by sync flushes (deflate_piece)
+    // into one zlib stream: the first band carries the zlib header, the last the final block
+    // and the Adler-32 of the whole, combined from the bands' own.
+    const std::size_t band_rows = std::max<std::size_t>(1, kPngBandBytes / (row_bytes + 1));
+    const std::size_t bands = (h + band_rows - 1) / band_rows;
+    const std::size_t step = static_cast<std::size_t>(std::max(1, options.filter_sample_step));
     DeflateOptions deflate = options;
     deflate.row_distance = row_bytes + 1;
-    const std::size_t zlib_at = out.size();
-    detail::zlib_compress(filtered.get(), filtered_size, out, deflate);
-    filtered.reset();
-    split_into_idat_chunks(out, zlib_at);
+    std::vector<PngBand> band(bands);
+    std::vector<PngBandScratch> scratch(detail::worker_count(threads, bands));
+    detail::parallel_for(threads, bands, [&](std::size_t b, std::size_t worker) {
+        const std::size_t y0 = b * band_rows, y1 = std::min(h, y0 + band_rows);
+        PngBandScratch& sc = scratch[worker];
+        PngBand& piece = band[b];
+        piece.size = (y1 - y0) * (row_bytes + 1);
+        // Every byte is written by filter_band, so resize's zeros are only paid once a thread.
+        if (sc.filtered.size() < piece.size) sc.filtered.resize(piece.size);
+        filter_band(image, y0, y1, row_bytes, bpp, step, sc, sc.filtered.data());
+        piece.adler = detail::adler32(sc.filtered.data(), piece.size);
+        if (b == 0) {
+            // CMF 0x78: deflate with a 32 KiB window; FLG 0x9C: default level, no dictionary,
+            // and (CMF * 256 + FLG) % 31 == 0 (RFC 1950 section 2.2).
+            piece.chunks.push_back(0x78);
+            piece.chunks.push_back(0x9C);
+        }
+        const bool last = b + 1 == bands;
+        detail::deflate_piece(sc.filtered.data(), piece.size, last, piece.chunks, deflate);
+        if (!last) split_into_idat_chunks(piece.chunks, 0);
+    });
+    std::uint32_t adler = band[0].adler;
+    for (std::size_t b = 1; b < bands; ++b) adler = detail::adler32_combine(adler, band[b].adler, band[b].size);
+    std::vector<std::uint8_t>& tail = band[bands - 1].chunks;
+    for (int shift = 24; shift >= 0; shift -= 8) tail.push_back(static_cast<std::uint8_t>(adler >> shift));
+    split_into_idat_chunks(tail, 0);
+
+    std::size_t total = out.size() + 12;
+    for (const PngBand& piece : band) total += piece.chunks.size();
+    out.reserve(total);
+    for (PngBand& piece : band) {
+        out.insert(out.end(), piece.chunks.begin(), piece.chunks.end());
+        piece.chunks = std::vector<std::uint8_t>();  // released as soon as it is copied
+    }
     write_chunk(out, "IEND", nullptr, 0);
     return Status::success();
 }

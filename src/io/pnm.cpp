@@ -113,12 +113,18 @@ Status write_image(const ImageView& image, const std::string& path) {
 }
 
 Status write_image(const ImageView& image, const std::string& path, int png_level) {
+    PngOptions png;
+    png.level = png_level;
+    return write_image(image, path, png);
+}
+
+Status write_image(const ImageView& image, const std::string& path, const PngOptions& png) {
     const std::string ext = extension_of(path);
     if (ext != "png" && ext != "pgm" && ext != "ppm" && ext != "pnm")
         return Status::error(StatusCode::invalid_argument,
                              path + ": cannot tell the image format from the extension (use .png, .pgm, .ppm or .pnm)");
     std::vector<std::uint8_t> bytes;
-    Status s = ext == "png" ? encode_png(image, png_level, bytes) : encode_image(image, ext, bytes);
+    Status s = ext == "png" ? encode_png(image, png, bytes) : encode_image(image, ext, bytes);
     if (!s) return Status::error(s.code, path + ": " + s.message);
     return write_file(path, bytes.data(), bytes.size());
 }
