@@ -499,19 +499,24 @@ private:
     int good_;
 };
 
-// The fast level's LZ77 (DeflateOptions::fast): one candidate per hash, the latest position
-// with that hash of the next 4 bytes, taken greedily when its 4 bytes agree. Inside a match only
-// its first and last kFastInsert positions enter the table: they are the ones the next matches
-// usually continue from (a run, a repeated row), and long runs of a flat reconstruction would
-// otherwise cost a table store per byte. Writes every block, the final one included.
-// One candidate rather than the four newest per hash, and a second one at `row_distance` back
-// (the same place in the PNG row above): measured on the renders and overlays of the 13 photos
-// and on the photos themselves, 1.4-2x the speed (eveningglow's overlay 36 -> 59 MB/s, its
-// photo 36 -> 67 MB/s, thread CPU time on a busy machine) for files 1-4 % larger, 7 % on
-// brick's render (tests/bench/png_vs_zlib: mean 1.05x zlib -6, brick's render 1.22x).
-// Skipping ahead over long literal runs (LZ4's fast mode) gained nothing measurable here.
+// The fast level's LZ77 (DeflateOptions::fast). Candidates at each position: the two latest
+// positions with the same hash of the next 4 bytes (a bucket of two per hash, no chains), and
+// the position `row_distance` back (the same place in the PNG row above, where a picture of flat
+// faces repeats itself); the longest match of at least 4 bytes wins. One step of lazy
+// evaluation: a match shorter than kFastLazy is dropped for a literal when the next position
+// has a longer one. Inside a match only its first and last kFastInsert positions enter the
+// table: they are the ones the next matches usually continue from (a run, a repeated row), and
+// long runs of a flat reconstruction would otherwise cost a table store per byte. Writes every
+// block, the last one with BFINAL when `last`.
+// Measured on the 26 PNGs `ccm run` writes for the 13 photos (tests/bench/png_vs_zlib, in bands
+// of 256 KiB): one greedy candidate plus the row gave 1.085x zlib -6's IDAT bytes in all, at
+// worst 1.22x (brick's render) and 1.17x (china's overlay); the lazy step 1.054x (worst 1.16x),
+// and the second candidate with it 1.042x (worst 1.14x), for about 1.25x the instructions of
+// the matcher. Skipping ahead over long literal runs (LZ4's fast mode) gained nothing
+// measurable here.
 constexpr int kFastHashBits = 16;
 constexpr std::size_t kFastInsert = 8;
+constexpr int kFastLazy = 32;
 // Positions are stored 32-bit relative to `base`; past 2^31 bytes the table restarts empty.
 constexpr std::size_t kFastRebase = std::size_t{1} << 31;
 
@@ -541,62 +546,107 @@ inline int common_length(const std::uint8_t* a, const std::uint8_t* b, int start
     return n;
 }
 
+// The fast level's candidates (see above) and the data they point into.
+class FastMatcher {
+public:
+    FastMatcher(const std::uint8_t* data, std::size_t size, std::size_t row_distance)
+        : data_(data), size_(size), row_(row_distance > static_cast<std::size_t>(kWindow) ? 0 : row_distance),
+          bucket_(std::size_t{2} << kFastHashBits, kEmpty) {}
+
+    // Enters p, a position inside a match, as the latest of its bucket without pushing the older
+    // entry out: the older entries stay positions that were searched, which keeps more
+    // different places in the table (1.2 % smaller files than shifting on the 26 PNGs).
+    void insert(std::size_t p) {
+        if (p + 4 > size_) return;
+        bucket_[2 * fast_hash(load32(data_ + p))] = static_cast<std::uint32_t>(p - base_);
+    }
+
+    // The longest match at p with its candidates (len 0 if none has 4 bytes), then enters p.
+    void find(std::size_t p, int& len, std::size_t& dist) {
+        len = 0;
+        dist = 0;
+        if (p + 4 > size_) return;
+        const std::uint32_t v = load32(data_ + p);
+        std::uint32_t* slot = bucket_.data() + 2 * fast_hash(v);
+        const int max_len = static_cast<int>(std::min<std::size_t>(kMaxMatch, size_ - p));
+        // kEmpty entries give distances past the window, so they need no test of their own.
+        try_candidate(p, v, p - base_ - slot[0], max_len, len, dist);
+        try_candidate(p, v, p - base_ - slot[1], max_len, len, dist);
+        if (row_ != 0 && p >= row_) try_candidate(p, v, row_, max_len, len, dist);
+        slot[1] = slot[0];
+        slot[0] = static_cast<std::uint32_t>(p - base_);
+    }
+
+    // Call between blocks: restarts the table before relative positions could overflow.
+    void rebase(std::size_t p) {
+        if (p - base_ < kFastRebase) return;
+        std::fill(bucket_.begin(), bucket_.end(), kEmpty);
+        base_ = p;
+    }
+
+private:
+    static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+
+    // Takes the match at distance d when it is longer than len (cheap rejection first: it must
+    // agree on the first 4 bytes and at the current best length).
+    void try_candidate(std::size_t p, std::uint32_t v, std::size_t d, int max_len, int& len, std::size_t& dist) const {
+        if (d == 0 || d > static_cast<std::size_t>(kWindow) || d == dist || len >= max_len) return;
+        const std::uint8_t* c = data_ + p - d;
+        if (load32(c) != v || (len != 0 && c[len] != data_[p + len])) return;
+        const int n = common_length(c, data_ + p, 4, max_len);
+        if (n > len) {
+            len = n;
+            dist = d;
+        }
+    }
+
+    const std::uint8_t* data_;
+    std::size_t size_;
+    std::size_t row_;
+    std::size_t base_ = 0;
+    std::vector<std::uint32_t> bucket_;  // [2h] the latest position with hash h, [2h + 1] the one before
+};
+
 void compress_fast(const std::uint8_t* data, std::size_t size, bool last, BitWriter& w, const Codes& fixed,
                    bool dynamic, std::size_t row_distance, Symbol* symbols) {
-    if (row_distance > static_cast<std::size_t>(kWindow)) row_distance = 0;
-    constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
-    std::vector<std::uint32_t> table(std::size_t{1} << kFastHashBits, kEmpty);
-    std::size_t base = 0, count = 0, block_start = 0, i = 0;
-    const auto insert = [&](std::size_t p) {
-        if (p + 4 <= size) table[fast_hash(load32(data + p))] = static_cast<std::uint32_t>(p - base);
-    };
+    FastMatcher matcher(data, size, row_distance);
+    std::size_t count = 0, block_start = 0, i = 0;
     while (i < size) {
         int len = 0;
         std::size_t dist = 0;
-        if (i + 4 <= size) {
-            const std::uint32_t v = load32(data + i);
-            std::uint32_t& slot = table[fast_hash(v)];
-            const std::uint32_t cand = slot;
-            slot = static_cast<std::uint32_t>(i - base);
-            const int max_len = static_cast<int>(std::min<std::size_t>(kMaxMatch, size - i));
-            if (cand != kEmpty) {
-                dist = i - base - cand;
-                const std::uint8_t* c = data + base + cand;
-                if (dist <= static_cast<std::size_t>(kWindow) && load32(c) == v)
-                    len = common_length(c, data + i, 4, max_len);
-            }
-            if (row_distance != 0 && i >= row_distance && row_distance != dist && len < max_len) {
-                const std::uint8_t* c = data + i - row_distance;
-                if (load32(c) == v && (len == 0 || c[len] == data[i + len])) {
-                    const int n = common_length(c, data + i, 4, max_len);
-                    if (n > len) {
-                        len = n;
-                        dist = row_distance;
-                    }
-                }
+        matcher.find(i, len, dist);
+        std::size_t entered = i + 1;  // positions from here on are not in the table yet
+        if (len > 0 && len < kFastLazy && i + 1 < size) {
+            int next_len = 0;
+            std::size_t next_dist = 0;
+            matcher.find(i + 1, next_len, next_dist);
+            entered = i + 2;
+            if (next_len > len) {
+                symbols[count++] = Symbol{data[i], 0};
+                ++i;
+                len = next_len;
+                dist = next_dist;
             }
         }
-        if (len >= 4) {
+        if (len > 0) {
             symbols[count++] = Symbol{static_cast<std::uint16_t>(len), static_cast<std::uint16_t>(dist)};
             const std::size_t end = i + static_cast<std::size_t>(len);
             const std::size_t head_end = std::min(end, i + 1 + kFastInsert);
-            for (std::size_t p = i + 1; p < head_end; ++p) insert(p);
-            for (std::size_t p = std::max(head_end, end - kFastInsert); p < end; ++p) insert(p);
+            for (std::size_t p = entered; p < head_end; ++p) matcher.insert(p);
+            for (std::size_t p = std::max(head_end, end - kFastInsert); p < end; ++p) matcher.insert(p);
             i = end;
         } else {
             symbols[count++] = Symbol{data[i], 0};
             ++i;
         }
-        if (count >= kBlockSymbols) {
+        // Room for the two symbols one step can add.
+        if (count + 2 > kBlockSymbols) {
             write_block(w, symbols, count, data + block_start, i - block_start, false, fixed, dynamic);
             count = 0;
             block_start = i;
             // A block covers at most kBlockSymbols * kMaxMatch bytes, so positions checked here
             // stay far below 2^32 - base.
-            if (i - base >= kFastRebase) {
-                std::fill(table.begin(), table.end(), kEmpty);
-                base = i;
-            }
+            matcher.rebase(i);
         }
     }
     write_block(w, symbols, count, data + block_start, size - block_start, last, fixed, dynamic);
