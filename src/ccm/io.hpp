@@ -60,9 +60,9 @@ Status encode_pnm(const ImageView& image, std::vector<std::uint8_t>& out);
 /// Adler-32. Deterministic: the same pixels always give the same bytes.
 /// Written at kDefaultPngLevel.
 Status encode_png(const ImageView& image, std::vector<std::uint8_t>& out);
-/// PNG compression effort, 1..9. 1 (the default): one hash candidate per position, greedy, so
-/// encoding runs at memory-like speed with files a few per cent larger than zlib -6's; 2..9:
-/// hash chains of growing length with lazy matching (6 about zlib -6, 9 the smallest files).
+/// PNG compression effort, 1..9. 1 (the default): two hash candidates per position and no chains,
+/// the fastest, with files a few per cent larger than zlib -6's; 2..9: hash chains of growing
+/// length with lazy matching (6 about zlib -6, 9 the smallest files).
 /// The pixels decoded are the same at every level.
 constexpr int kDefaultPngLevel = 1;
 /// PNG at `level` (1..9; anything else is invalid_argument).

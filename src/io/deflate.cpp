@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <memory>
 
 namespace ccm::detail {
 
@@ -720,9 +721,11 @@ void deflate_piece(const std::uint8_t* data, std::size_t size, bool last, std::v
                    const DeflateOptions& options) {
     const Codes fixed = fixed_codes();
     BitWriter w(out);
-    // A fixed buffer with a count: push_back's capacity check is measurable in this loop.
-    std::vector<Symbol> symbol_buffer(kBlockSymbols + 2);
-    Symbol* const symbols = symbol_buffer.data();
+    // A fixed buffer with a count: push_back's capacity check is measurable in this loop. Not
+    // zeroed (every symbol is written before it is read): a piece is only 256 KiB in the PNG
+    // encoder's bands, so zeroing 128 KiB each time would show.
+    std::unique_ptr<Symbol[]> symbol_buffer(new Symbol[kBlockSymbols + 2]);
+    Symbol* const symbols = symbol_buffer.get();
     if (options.fast)
         compress_fast(data, size, last, w, fixed, options.dynamic_huffman, options.row_distance, symbols);
     else

@@ -36,8 +36,9 @@ struct DeflateOptions {
     int lazy_length = 16;    ///< matches shorter than this are deferred by one byte (lazy matching)
     int good_length = 8;     ///< when the deferred match is this long, search a quarter of the chain
     bool dynamic_huffman = true;  ///< also try a dynamic-Huffman block (else fixed or stored only)
-    /// The fast level: one hash candidate per position, greedy, no chains (max_chain, nice,
-    /// lazy and good are then unused). See png_deflate_options for the levels.
+    /// The fast level: the two latest positions with the same hash and one step of lazy
+    /// matching, no chains (max_chain, nice, lazy and good are then unused; io/deflate.cpp,
+    /// compress_fast). See png_deflate_options for the levels.
     bool fast = false;
     /// PNG row filters (io/png.cpp) are chosen from the scores of every this-many-th pixel.
     int filter_sample_step = 1;

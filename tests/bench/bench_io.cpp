@@ -1,10 +1,11 @@
 // tests/bench/bench_io.cpp — image I/O figures: decode time (stb_image), PNG encode time of our
 // encoder (median of repeats) and its speed in MB/s of raw samples, PNG size against raw samples
 // and against the original file, and PGM encode time. Times are CPU time of the thread (the
-// machine may be shared; the encoder is single-threaded), so MB/s is what one core does.
+// machine may be shared), so with one thread MB/s is what one core does; with --threads N the
+// PNG encoder runs on N threads and its time is wall time (medians either way).
 // With --mesh MESH.off (e.g. the .off of a `ccm run`) it also times render_svg on that mesh
 // (gray colours from the face index) and prints the SVG's MB/s of text.
-// Usage: bench_io [--level L] [--mesh MESH.off] [FILE ...] (default level: kDefaultPngLevel; default files:
+// Usage: bench_io [--level L] [--threads N] [--mesh MESH.off] [FILE ...] (default level: kDefaultPngLevel; default files:
 // CCM_SHARED_DIR/images, the photos camera.png, chelsea.png, coffee.png, graffiti.png,
 // eveningglow.jpg; give the PNGs of a `ccm run` to measure what it writes). Prints a Markdown
 // table. Build with -O3 -DNDEBUG for figures worth quoting.
@@ -24,10 +25,11 @@
 
 int main(int argc, char** argv) {
     std::vector<std::string> files;
-    int level = ccm::kDefaultPngLevel;
+    int level = ccm::kDefaultPngLevel, threads = 1;
     std::string mesh_path;
     for (int i = 1; i < argc; ++i) {
         if (std::string(argv[i]) == "--level" && i + 1 < argc) level = std::atoi(argv[++i]);
+        else if (std::string(argv[i]) == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
         else if (std::string(argv[i]) == "--mesh" && i + 1 < argc) mesh_path = argv[++i];
         else files.emplace_back(argv[i]);
     }
@@ -68,9 +70,11 @@ int main(int argc, char** argv) {
         for (const char* name : {"camera.png", "chelsea.png", "coffee.png", "graffiti.png", "eveningglow.jpg"})
             files.push_back(dir + name);
     }
-    std::printf("PNG level %d, thread CPU time\n\n", level);
+    std::printf("PNG level %d, %d thread%s, PNG encode in %s\n\n", level, threads, threads == 1 ? "" : "s",
+                threads == 1 ? "thread CPU time" : "wall time");
     std::printf("| image | size | decode ms | PNG encode ms | MB/s | raw bytes | PNG bytes | PNG/raw | PNG/original | PGM/PPM encode ms |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    double all_raw = 0, all_ms = 0, all_png = 0;
     for (const std::string& path : files) {
         std::vector<std::uint8_t> file;
         ccm::Status s = ccm::read_file(path, file);
@@ -86,7 +90,12 @@ int main(int argc, char** argv) {
             continue;
         }
         std::vector<std::uint8_t> png, pnm;
-        const double encode = ccm::bench::median_thread_cpu_ms(repeats, [&] { (void)ccm::encode_png(img.view(), level, png); });
+        ccm::PngOptions png_options;
+        png_options.level = level;
+        png_options.threads = threads;
+        const auto encode_once = [&] { (void)ccm::encode_png(img.view(), png_options, png); };
+        const double encode = threads == 1 ? ccm::bench::median_thread_cpu_ms(repeats, encode_once)
+                                           : ccm::bench::median_wall_ms(repeats, encode_once);
         const double pnm_ms = ccm::bench::median_thread_cpu_ms(repeats, [&] { (void)ccm::encode_pnm(img.view(), pnm); });
         ccm::Image back;
         const bool exact = ccm::load_image_from_memory(png.data(), png.size(), back).ok() && back.bytes == img.bytes;
@@ -95,6 +104,12 @@ int main(int argc, char** argv) {
                     exact ? "" : " (ROUND TRIP FAILED)", img.width, img.height, img.channels, decode, encode,
                     raw / 1e6 / (encode / 1e3), img.bytes.size(), png.size(), static_cast<double>(png.size()) / raw,
                     static_cast<double>(png.size()) / static_cast<double>(file.size()), pnm_ms);
+        all_raw += raw;
+        all_ms += encode;
+        all_png += static_cast<double>(png.size());
     }
+    if (files.size() > 1)
+        std::printf("| all | | | %.1f | %.1f | %.0f | %.0f | %.3f | | |\n", all_ms, all_raw / 1e6 / (all_ms / 1e3), all_raw,
+                    all_png, all_png / all_raw);
     return 0;
 }
