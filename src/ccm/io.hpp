@@ -25,8 +25,11 @@ namespace ccm {
 
 /// Whole file into `bytes`. io_error names the path and the OS reason.
 Status read_file(const std::string& path, std::vector<std::uint8_t>& bytes);
-/// Write `size` bytes to `path`, replacing it. Written to "path.tmp" first and renamed, so a failed
-/// write never leaves a half file under the real name.
+/// Write `size` bytes to `path`, replacing it. Written to "path.tmp" first, then the old `path` is
+/// removed and "path.tmp" renamed to it, so a failed write never leaves a half file under the
+/// real name and a reader sees the old file, for an instant no file, or the whole new one.
+/// (Removing first is what makes replacing a file as fast as creating one on ext4,
+/// docs/render-io.md#output-files.)
 Status write_file(const std::string& path, const void* data, std::size_t size);
 inline Status write_file(const std::string& path, const std::string& text) {
     return write_file(path, text.data(), text.size());
@@ -57,18 +60,29 @@ Status encode_pnm(const ImageView& image, std::vector<std::uint8_t>& out);
 /// Adler-32. Deterministic: the same pixels always give the same bytes.
 /// Written at kDefaultPngLevel.
 Status encode_png(const ImageView& image, std::vector<std::uint8_t>& out);
-/// PNG compression effort, 1..9. 1 (the default): one hash candidate per position, greedy, so
-/// encoding runs at memory-like speed with files a few per cent larger than zlib -6's; 2..9:
-/// hash chains of growing length with lazy matching (6 about zlib -6, 9 the smallest files).
+/// PNG compression effort, 1..9. 1 (the default): two hash candidates per position and no chains,
+/// the fastest, with files a few per cent larger than zlib -6's; 2..9: hash chains of growing
+/// length with lazy matching (6 about zlib -6, 9 the smallest files).
 /// The pixels decoded are the same at every level.
 constexpr int kDefaultPngLevel = 1;
 /// PNG at `level` (1..9; anything else is invalid_argument).
 Status encode_png(const ImageView& image, int level, std::vector<std::uint8_t>& out);
+/// Settings of the PNG encoder.
+struct PngOptions {
+    int level = kDefaultPngLevel;  ///< 1..9, as above
+    /// Threads, >= 1 (else invalid_argument). The image is compressed in bands of rows of about
+    /// 256 KiB, each on its own (docs/render-io.md#png), so the file is the same, byte for byte,
+    /// for every count.
+    int threads = 1;
+};
+Status encode_png(const ImageView& image, const PngOptions& options, std::vector<std::uint8_t>& out);
 /// Encode by the extension of `path` (.png, .pgm, .ppm, .pnm; case-insensitive) and write it.
 /// invalid_argument for any other extension.
 Status write_image(const ImageView& image, const std::string& path);
 /// The same with the PNG level for .png paths (ignored for PNM).
 Status write_image(const ImageView& image, const std::string& path, int png_level);
+/// The same with the PNG encoder's settings for .png paths (ignored for PNM).
+Status write_image(const ImageView& image, const std::string& path, const PngOptions& png);
 /// Encode by a format name ("png", "pgm", "ppm", "pnm") into memory (used for "-" = stdout).
 /// "pgm" always writes gray (colour input becomes to_gray luma), "ppm" always colour (gray input
 /// is replicated into R, G, B), "pnm" and "png" keep the channels (PNM drops alpha). Case-insensitive.
