@@ -418,10 +418,6 @@ Status write_tri_files(const std::string& base, const Switches& sw, const Triang
     if (sw.neigh) files.push_back({base + ".neigh", &out.neigh});
     for (const File& f : files) {
         if (!sw.quiet) std::printf("Writing %s.\n", f.name.c_str());
-        // Remove the earlier output first: write_file's rename then creates the name instead of
-        // replacing a file, which ext4 (auto_da_alloc) answers by flushing the new data at once
-        // — milliseconds a file, most of a small run's time. The file is never seen half written.
-        std::remove(f.name.c_str());
         if (const Status st = write_file(f.name, *f.text); !st) return st;
     }
     return Status::success();
