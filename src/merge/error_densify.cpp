@@ -36,16 +36,33 @@ struct CellOrder {  // largest SSE first, then top-left, then larger
     }
 };
 
+// Channel 0 of every pixel as ImageView::at gives it, row-major: the SAT and the gradient search
+// read each sample several times, a plain array keeps that cheap.
+std::vector<double> channel0(const ImageView& gray) {
+    const std::int32_t w = gray.width, h = gray.height;
+    std::vector<double> v(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    for (std::int32_t y = 0; y < h; ++y) {
+        double* out = &v[static_cast<std::size_t>(y) * w];
+        if (gray.type == SampleType::u8) {
+            const std::uint8_t* row = gray.row(y);
+            for (std::int32_t x = 0; x < w; ++x) out[x] = row[static_cast<std::size_t>(x) * gray.channels];
+        } else {
+            for (std::int32_t x = 0; x < w; ++x) out[x] = gray.at(x, y, 0);
+        }
+    }
+    return v;
+}
+
 class Sat {
 public:
-    Sat(const ImageView& gray) : w_(gray.width), h_(gray.height) {
+    Sat(const std::vector<double>& gray, std::int32_t w, std::int32_t h, SampleType type) : w_(w), h_(h) {
         const std::size_t stride = static_cast<std::size_t>(w_) + 1;
         s1_.assign(stride * (static_cast<std::size_t>(h_) + 1), 0.0);
         s2_ = s1_;
         for (std::int32_t y = 0; y < h_; ++y) {
             double r1 = 0.0, r2 = 0.0;
             for (std::int32_t x = 0; x < w_; ++x) {
-                const double v = gray.at(x, y, 0) * scale(gray.type);
+                const double v = gray[static_cast<std::size_t>(y) * w_ + x] * scale(type);
                 r1 += v;
                 r2 += v * v;
                 const std::size_t i = (static_cast<std::size_t>(y) + 1) * stride + x + 1;
@@ -73,28 +90,39 @@ private:
     std::vector<double> s1_, s2_;
 };
 
-// Pixels within `r` of any segment of G (marked per pixel whose centre is that close).
+// Pixels whose centre is within r + 1/2 of a segment of G. Each segment visits only the rows
+// and columns that can be that close (a band one pixel wider than needed, so rounding of the
+// bounds never drops a pixel), and tests each pixel there once.
 std::vector<std::uint8_t> graph_mask(const Pslg& graph, std::int32_t w, std::int32_t h, double r) {
     std::vector<std::uint8_t> mask(static_cast<std::size_t>(w) * h, 0);
-    const std::int32_t reach = static_cast<std::int32_t>(std::ceil(r)) + 1;
+    const double reach = r + 0.5, band = reach + 1.0;
     for (const auto& s : graph.segments) {
         if (s[0] >= graph.vertices.size() || s[1] >= graph.vertices.size()) continue;
         const Vec2 a = graph.vertices[s[0]], b = graph.vertices[s[1]];
         const Vec2 d = b - a;
-        const double len = std::sqrt(dot(d, d));
-        const int steps = static_cast<int>(std::ceil(len / 0.5)) + 1;
-        for (int k = 0; k <= steps; ++k) {
-            const Vec2 p = a + (static_cast<double>(k) / steps) * d;
-            const std::int32_t cx = static_cast<std::int32_t>(std::floor(p.x));
-            const std::int32_t cy = static_cast<std::int32_t>(std::floor(p.y));
-            for (std::int32_t y = std::max(0, cy - reach); y <= std::min(h - 1, cy + reach); ++y) {
-                for (std::int32_t x = std::max(0, cx - reach); x <= std::min(w - 1, cx + reach); ++x) {
-                    const Vec2 c{x + 0.5, y + 0.5};
-                    const double len2 = dot(d, d);
-                    const double t = len2 > 0 ? std::clamp(dot(c - a, d) / len2, 0.0, 1.0) : 0.0;
-                    const Vec2 q = a + t * d - c;
-                    if (dot(q, q) <= (r + 0.5) * (r + 0.5)) mask[static_cast<std::size_t>(y) * w + x] = 1;
-                }
+        const double len2 = dot(d, d);
+        const double ylo = std::max(0.0, std::floor(std::min(a.y, b.y) - band));
+        const double yhi = std::min(h - 1.0, std::ceil(std::max(a.y, b.y) + band));
+        for (std::int32_t y = static_cast<std::int32_t>(ylo); y <= static_cast<std::int32_t>(yhi); ++y) {
+            const double cy = y + 0.5;
+            // The part of the segment within `band` of the row's centre line, as a range of t.
+            double t0 = 0.0, t1 = 1.0;
+            if (d.y != 0) {
+                const double ta = (cy - band - a.y) / d.y, tb = (cy + band - a.y) / d.y;
+                t0 = std::max(0.0, std::min(ta, tb));
+                t1 = std::min(1.0, std::max(ta, tb));
+                if (t0 > t1) continue;
+            } else if (std::fabs(a.y - cy) > band) {
+                continue;
+            }
+            const double xa = a.x + t0 * d.x, xb = a.x + t1 * d.x;
+            const double xlo = std::max(0.0, std::floor(std::min(xa, xb) - band));
+            const double xhi = std::min(w - 1.0, std::ceil(std::max(xa, xb) + band));
+            for (std::int32_t x = static_cast<std::int32_t>(xlo); x <= static_cast<std::int32_t>(xhi); ++x) {
+                const Vec2 c{x + 0.5, cy};
+                const double t = len2 > 0 ? std::clamp(dot(c - a, d) / len2, 0.0, 1.0) : 0.0;
+                const Vec2 q = a + t * d - c;
+                if (dot(q, q) <= reach * reach) mask[static_cast<std::size_t>(y) * w + x] = 1;
             }
         }
     }
@@ -114,7 +142,8 @@ Status error_steiner_points(const ImageView& gray, const Pslg& graph, std::size_
     const std::int32_t w = gray.width, h = gray.height;
     if (count == 0) return Status::success();
     count = std::min<std::size_t>(count, static_cast<std::size_t>(w) * h / 4 + 1);
-    const Sat sat(gray);
+    const std::vector<double> samples = channel0(gray);
+    const Sat sat(samples, w, h, gray.type);
     // Root cells: the largest power of two that still gives about count / 4 roots, so the
     // splitting has room to follow the error.
     const double area = static_cast<double>(w) * h;
@@ -153,7 +182,7 @@ Status error_steiner_points(const ImageView& gray, const Pslg& graph, std::size_
     });
     const std::vector<std::uint8_t> mask = graph_mask(graph, w, h, options.graph_clearance_px);
     const auto value = [&](std::int32_t x, std::int32_t y) {
-        return gray.at(std::clamp(x, 0, w - 1), std::clamp(y, 0, h - 1), 0);
+        return samples[static_cast<std::size_t>(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)];
     };
     for (const Cell& c : leaves) {
         double cx = 0.5 * (c.x + std::min(w, c.x + c.size));
