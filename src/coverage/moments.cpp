@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 namespace ccm {
@@ -80,8 +81,27 @@ void PolygonMoments::add(const Vec2* pts, std::size_t n, double* m) {
             m[1 + channels_ + c] += a * (s2[x1] - s2[x0]);
         }
     }
+    // Unsigned comparisons reject negative and too large coordinates at once; the gray case
+    // (one channel, the usual one) has its own loop. Same terms in the same order either way.
+    const auto inside = [&](const raster::Cell& cell) {
+        return static_cast<std::uint32_t>(cell.x) < static_cast<std::uint32_t>(width_) &&
+               static_cast<std::uint32_t>(cell.y) < static_cast<std::uint32_t>(height_);
+    };
+    if (channels_ == 1) {
+        double m0 = m[0], m1 = m[1], m2 = m[2];
+        for (const raster::Cell& cell : cells) {
+            if (!inside(cell)) continue;
+            const double a = sign * cell.area;
+            const double v = samples_[static_cast<std::size_t>(cell.y) * width_ + cell.x];
+            m0 += a;
+            m1 += a * v;
+            m2 += a * v * v;
+        }
+        m[0] = m0, m[1] = m1, m[2] = m2;
+        return;
+    }
     for (const raster::Cell& cell : cells) {
-        if (cell.y < 0 || cell.y >= height_ || cell.x < 0 || cell.x >= width_) continue;
+        if (!inside(cell)) continue;
         const double a = sign * cell.area;
         const std::size_t p = static_cast<std::size_t>(cell.y) * width_ + cell.x;
         m[0] += a;
