@@ -45,6 +45,8 @@ constexpr double kMaxStepPx = 2.0;
 constexpr double kMinStepPx = 1.0 / 16.0;
 // At most one vertex visit per this many pixels and sweep (see visiting_order).
 constexpr double kPixelsPerVisit = 128.0;
+// PolygonMoments holds 1 to 4 channels.
+constexpr std::size_t kMaxChannels = 4;
 
 enum class Mobility : std::uint8_t { fixed, free, slide };
 
@@ -60,6 +62,8 @@ public:
           width_(width), height_(height), max_evaluations_(max_evaluations), fraction_(fraction) {
         index_corners();
         classify_vertices();
+        gradient_.assign(mesh_.vertices.size(), Vec2{0.0, 0.0});
+        gradient_known_.assign(mesh_.vertices.size(), 0);
         face_m_.assign(mesh_.faces.size() * stride_, 0.0);
         for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
             pts_.clear();
@@ -96,7 +100,7 @@ public:
         std::vector<std::pair<double, std::uint32_t>> ranked;
         for (std::uint32_t w = 0; w < mesh_.vertices.size(); ++w) {
             if (mobility_[w] == Mobility::fixed || !visit[w]) continue;
-            Vec2 g = gradient(w);
+            Vec2 g = cached_gradient(w);
             if (mobility_[w] == Mobility::slide) g = dot(g, slide_dir_[w]) * slide_dir_[w];
             ranked.push_back({std::sqrt(dot(g, g)) * first_step(w), w});
         }
@@ -294,6 +298,11 @@ private:
             const double* mf = &face_m_[c.face * stride_];
             const double* mg = &face_m_[other * stride_];
             if (!(mf[0] > 0) || !(mg[0] > 0)) continue;
+            double mean_f[kMaxChannels], mean_g[kMaxChannels];
+            for (std::size_t ch = 0; ch < channels; ++ch) {
+                mean_f[ch] = mf[1 + ch] / mf[0];
+                mean_g[ch] = mg[1 + ch] / mg[0];
+            }
             const int steps = std::max(1, static_cast<int>(std::ceil(2.0 * len)));
             double sum = 0.0;
             for (int i = 0; i < steps; ++i) {
@@ -303,7 +312,7 @@ private:
                 double e = 0.0;
                 for (std::size_t ch = 0; ch < channels; ++ch) {
                     const double i_v = moments_.sample(pix, static_cast<std::int32_t>(ch));
-                    const double df = i_v - mf[1 + ch] / mf[0], dg = i_v - mg[1 + ch] / mg[0];
+                    const double df = i_v - mean_f[ch], dg = i_v - mean_g[ch];
                     e += df * df - dg * dg;
                 }
                 sum += (1.0 - t) * e;
@@ -311,6 +320,19 @@ private:
             g = g + (sum * len / steps) * normal;
         }
         return g;
+    }
+
+    // gradient(w), computed again only when a move since the last time changed one of its
+    // inputs: the positions of the vertices of the faces around w or those faces' moments. A
+    // move of x changes exactly the faces around x, so apply_move forgets the gradients of their
+    // vertices. The ranking computes every gradient first, and the search at w then starts from
+    // the same one.
+    Vec2 cached_gradient(std::uint32_t w) {
+        if (!gradient_known_[w]) {
+            gradient_[w] = gradient(w);
+            gradient_known_[w] = 1;
+        }
+        return gradient_[w];
     }
 
     std::size_t moments_pixel(Vec2 q) const {
@@ -348,7 +370,7 @@ private:
         const Vec2 start = mesh_.vertices[w];
         std::size_t evaluations = 0, moves = 0;
         while (evaluations < max_evaluations_) {
-            Vec2 g = gradient(w);
+            Vec2 g = cached_gradient(w);
             if (mobility_[w] == Mobility::slide) g = dot(g, slide_dir_[w]) * slide_dir_[w];
             const double gl = std::sqrt(dot(g, g));
             if (!(gl > 0)) break;
@@ -384,6 +406,7 @@ private:
             const double* sv = swept_lookup(v);
             double* f = &face_m_[c.face * stride_];
             for (std::size_t s = 0; s < stride_; ++s) f[s] += su[s] - sv[s];
+            for (std::uint32_t x : face) gradient_known_[x] = 0;
         }
         mesh_.vertices[w] = p;
     }
@@ -412,6 +435,8 @@ private:
     std::vector<Vec2> slide_dir_;
     std::vector<SlideEnds> slide_ends_;
     std::vector<double> face_m_;  // moments per face, stride_ each
+    std::vector<Vec2> gradient_;  // cached_gradient's values, valid where gradient_known_
+    std::vector<std::uint8_t> gradient_known_;
     std::vector<std::uint32_t> swept_;  // neighbours of the vertex being moved
     std::vector<double> swept_m_, moved_;  // their swept triangles' signed moments
     std::vector<Vec2> pts_;
