@@ -162,6 +162,7 @@ public:
 
 private:
     struct Scratch;  // the rasteriser's buffers, reused across polygons
+    void sweep(const Vec2* pts, std::size_t n);  // the polygon's cells and runs into the scratch
     std::vector<float> samples_;
     std::vector<double> prefix_;  // per row and channel: W + 1 sums of I, then W + 1 of I²
     std::int32_t channels_ = 0, width_ = 0, height_ = 0;
