@@ -1,7 +1,7 @@
-// tests/test_polygon_moments.cpp — PolygonMoments (ccm/coverage.hpp) sweeps polygons row by row
-// itself (src/coverage/moments.cpp); its moments must be the very bits that the coverage
-// rasteriser's cells and runs (rasterize_polygon, coverage_internal.hpp) give when summed in the
-// same order: runs from prefix sums first, then cells. Checked on seeded random triangles, thin
+// tests/test_polygon_moments.cpp — PolygonMoments (ccm/coverage.hpp, src/coverage/moments.cpp)
+// sums the coverage rasteriser's cells and runs (rasterize_polygon, coverage_internal.hpp) with
+// per-row prefix sums, clipped to the image, with a loop of its own for gray; its moments must be
+// the very bits of a plain sum of those cells and runs in the same order: runs first, then cells. Checked on seeded random triangles, thin
 // slivers, convex and non-convex polygons (coordinates free, or on pixel lines, halves and
 // quarters), both orientations, partly outside the image, gray and RGB.
 // SPDX-License-Identifier: MIT
@@ -25,7 +25,7 @@ namespace {
 
 constexpr std::int32_t kW = 41, kH = 29;
 
-// PolygonMoments::add as it was before its own sweep: rasterize_polygon, then the sums.
+// The moments summed plainly from rasterize_polygon's cells and runs.
 struct ReferenceMoments {
     std::vector<float> samples;
     std::int32_t channels;

@@ -36,18 +36,25 @@ struct Run {
     std::int32_t winding = 0;
 };
 
-/// Per-edge accumulation record (column index is shifted by one, see rasterize.cpp).
+/// A piece of an edge inside one cell of the row being swept (column shifted by one, see
+/// rasterize.cpp): its area and cover terms.
 struct Record {
-    std::int64_t key = 0;  // local row * stride + shifted local column
+    std::int64_t key = 0;  // shifted local column
     double area = 0.0;
     double cover = 0.0;
 };
 
+/// One non-horizontal edge of the polygon, translated by the polygon's integer corner: from p to
+/// q downwards, sign +1 when the polygon runs that way; it crosses the local rows [r0, r1).
+struct SweepEdge {
+    Vec2 p, q;
+    double sign, dxdy, xlo, xhi, r0, r1;
+};
+
 /// Scratch space reused across polygons (no allocation once warm).
 struct Scratch {
-    std::vector<Record> records;
-    std::vector<Record> sorted;             // records grouped by row (sort_records)
-    std::vector<std::uint32_t> row_start;  // per local row: first record in `sorted`
+    std::vector<SweepEdge> edges;  // sorted by first row
+    std::vector<Record> row;       // the pieces of the row being swept
 };
 
 /// Areas below this (in pixel areas) that remain in a cell are rounding residue of cancelling

@@ -13,6 +13,11 @@
 // running cover, so both neighbours of a pixel-aligned edge stay "whole" cells. Local column −1
 // can occur that way, hence the stored column is local column + 1.
 //
+// Row sweep. The polygon is swept row by row: the edges crossing a row give their pieces, the
+// row's few pieces are sorted, and the row's cells and runs follow at once, so the working set
+// stays one row (the error objective rasterises tens of thousands of small triangles,
+// docs/error-mesh.md; compute_coverage every face, docs/coverage.md).
+//
 // SPDX-License-Identifier: MIT
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
@@ -24,28 +29,19 @@
 namespace ccm::raster {
 namespace {
 
-struct Accumulator {
-    std::vector<Record>* records;
-    std::int64_t stride;
-
-    void push(std::int64_t row, std::int64_t col, double area, double cover) {
-        records->push_back({row * stride + (col + 1), area, cover});
-    }
-};
-
 double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
-// Books the piece of edge p→q (p.y < q.y, `sign` = +1 when the polygon edge runs from p to q,
-// −1 when from q to p) that lies in local row r, between (x0, y0) and (x1, y1), y0 < y1.
-void add_row_piece(Accumulator& acc, Vec2 p, Vec2 q, double sign, std::int64_t r, double x0,
-                   double y0, double x1, double y1) {
+// Books the piece of edge e in one row, between (x0, y0) and (x1, y1), y0 < y1, into `row`,
+// keyed by the shifted local column: the cells' area and cover terms (coverage_internal.hpp).
+void book_row_piece(std::vector<Record>& row, const SweepEdge& e, double x0, double y0, double x1,
+                    double y1) {
     if (x0 == x1) {
         const double c = std::floor(x0);
-        const double dv = sign * (y1 - y0);
+        const double dv = e.sign * (y1 - y0);
         if (c == x0) {
-            acc.push(r, static_cast<std::int64_t>(c) - 1, 0.0, dv);  // on the line: u = 1
+            row.push_back({static_cast<std::int64_t>(c), 0.0, dv});  // on the line: u = 1, column c - 1
         } else {
-            acc.push(r, static_cast<std::int64_t>(c), dv * (1.0 - (x0 - c)), dv);
+            row.push_back({static_cast<std::int64_t>(c) + 1, dv * (1.0 - (x0 - c)), dv});
         }
         return;
     }
@@ -57,11 +53,11 @@ void add_row_piece(Accumulator& acc, Vec2 p, Vec2 q, double sign, std::int64_t r
     const double cl = std::floor(xl);
     const double cr = std::ceil(xr) - 1.0;
     if (cl >= cr) {
-        const double dv = sign * (y1 - y0);
-        acc.push(r, static_cast<std::int64_t>(cl), dv * (1.0 - 0.5 * ((xl - cl) + (xr - cl))), dv);
+        const double dv = e.sign * (y1 - y0);
+        row.push_back({static_cast<std::int64_t>(cl) + 1, dv * (1.0 - 0.5 * ((xl - cl) + (xr - cl))), dv});
         return;
     }
-    const double dydx = (q.y - p.y) / (q.x - p.x);
+    const double dydx = (e.q.y - e.p.y) / (e.q.x - e.p.x);
     double xa = xl;
     double ya = yl;
     for (double c = cl; c <= cr; c += 1.0) {
@@ -71,10 +67,10 @@ void add_row_piece(Accumulator& acc, Vec2 p, Vec2 q, double sign, std::int64_t r
             yb = yr;
         } else {
             xb = c + 1.0;
-            yb = clamp(p.y + (xb - p.x) * dydx, y0, y1);
+            yb = clamp(e.p.y + (xb - e.p.x) * dydx, y0, y1);
         }
-        const double dv = sign * std::fabs(yb - ya);
-        acc.push(r, static_cast<std::int64_t>(c), dv * (1.0 - 0.5 * ((xa - c) + (xb - c))), dv);
+        const double dv = e.sign * std::fabs(yb - ya);
+        row.push_back({static_cast<std::int64_t>(c) + 1, dv * (1.0 - 0.5 * ((xa - c) + (xb - c))), dv});
         xa = xb;
         ya = yb;
     }
@@ -98,83 +94,79 @@ void add_run(std::vector<Run>& runs, std::int32_t y, std::int32_t x0, std::int32
 // this; a true fraction this close to an integer would misplace at most 1e-11 px² of area.
 bool near_integer(double v) { return std::fabs(v - std::nearbyint(v)) <= 1e-11; }
 
-// Records in a total order (key, then values), so that equal-key records are summed in an order
-// that does not depend on the sort implementation. The same order as one comparison sort, in
-// two steps: a counting sort by local row (key / stride, below `rows`), then each row sorted on
-// its own. A row of a face holds few records (the cells of the edges crossing it, each edge's in
-// increasing column order), where insertion sort is cheapest; long rows use std::sort.
-void sort_records(Scratch& scratch, std::int64_t stride, std::size_t rows) {
-    const std::vector<Record>& rec = scratch.records;
-    std::vector<std::uint32_t>& start = scratch.row_start;
-    start.assign(rows + 1, 0);
-    for (const Record& r : rec) ++start[static_cast<std::size_t>(r.key / stride) + 1];
-    for (std::size_t i = 0; i < rows; ++i) start[i + 1] += start[i];
-    std::vector<Record>& out = scratch.sorted;
-    out.resize(rec.size());
-    for (const Record& r : rec) out[start[static_cast<std::size_t>(r.key / stride)]++] = r;
-    // start[i] is now the end of row i (the beginning of row i + 1).
+// The pieces of one row in a total order (column, then values), so that equal-column pieces are
+// summed in an order that does not depend on the edges' order or the sort implementation. A row
+// of a face holds few pieces (the cells of the edges crossing it), where insertion sort is
+// cheapest; long rows use std::sort.
+void sort_row(std::vector<Record>& row) {
     const auto less = [](const Record& l, const Record& r) {
         if (l.key != r.key) return l.key < r.key;
         if (l.area != r.area) return l.area < r.area;
         return l.cover < r.cover;
     };
     constexpr std::size_t kInsertionMax = 32;
-    std::size_t b = 0;
-    for (std::size_t i = 0; i < rows; ++i) {
-        const std::size_t e = start[i];
-        if (e - b <= kInsertionMax) {
-            for (std::size_t k = b + 1; k < e; ++k) {
-                const Record v = out[k];
-                std::size_t m = k;
-                for (; m > b && less(v, out[m - 1]); --m) out[m] = out[m - 1];
-                out[m] = v;
-            }
-        } else {
-            std::sort(out.begin() + static_cast<std::ptrdiff_t>(b),
-                      out.begin() + static_cast<std::ptrdiff_t>(e), less);
-        }
-        b = e;
+    if (row.size() > kInsertionMax) {
+        std::sort(row.begin(), row.end(), less);
+        return;
+    }
+    for (std::size_t k = 1; k < row.size(); ++k) {
+        const Record v = row[k];
+        std::size_t m = k;
+        for (; m > 0 && less(v, row[m - 1]); --m) row[m] = row[m - 1];
+        row[m] = v;
     }
 }
 
-// Books the pieces of every non-horizontal edge of the polygon (translated by (ox, oy)) row by
-// row into `acc`; horizontal edges bound no area in a row sweep.
-void book_edge_pieces(const Vec2* pts, std::size_t n, double ox, double oy, Accumulator& acc) {
+// The non-horizontal edges of the polygon (translated by (ox, oy)) into `edges`, sorted by first
+// row; horizontal edges bound no area in a row sweep.
+void collect_edges(const Vec2* pts, std::size_t n, double ox, double oy, std::vector<SweepEdge>& edges) {
+    edges.clear();
     for (std::size_t i = 0; i < n; ++i) {
         const Vec2 a{pts[i].x - ox, pts[i].y - oy};
         const Vec2 b{pts[(i + 1) % n].x - ox, pts[(i + 1) % n].y - oy};
         if (a.y == b.y) continue;
         const bool down = a.y < b.y;
-        const Vec2 p = down ? a : b;
-        const Vec2 q = down ? b : a;
-        const double sign = down ? 1.0 : -1.0;
-        const double dxdy = (q.x - p.x) / (q.y - p.y);
-        const double xlo = std::min(p.x, q.x), xhi = std::max(p.x, q.x);
-        const double r0 = std::floor(p.y);
-        const double r1 = std::ceil(q.y);
-        for (double r = r0; r < r1; r += 1.0) {
-            const double y0 = std::max(p.y, r);
-            const double y1 = std::min(q.y, r + 1.0);
-            if (!(y1 > y0)) continue;
-            const double x0 = (y0 == p.y) ? p.x : clamp(p.x + (r - p.y) * dxdy, xlo, xhi);
-            const double x1 = (y1 == q.y) ? q.x : clamp(p.x + (r + 1.0 - p.y) * dxdy, xlo, xhi);
-            add_row_piece(acc, p, q, sign, static_cast<std::int64_t>(r), x0, y0, x1, y1);
-        }
+        SweepEdge e;
+        e.p = down ? a : b;
+        e.q = down ? b : a;
+        e.sign = down ? 1.0 : -1.0;
+        e.dxdy = (e.q.x - e.p.x) / (e.q.y - e.p.y);
+        e.xlo = std::min(e.p.x, e.q.x);
+        e.xhi = std::max(e.p.x, e.q.x);
+        e.r0 = std::floor(e.p.y);
+        e.r1 = std::ceil(e.q.y);
+        edges.push_back(e);
+    }
+    std::sort(edges.begin(), edges.end(), [](const SweepEdge& l, const SweepEdge& r) { return l.r0 < r.r0; });
+}
+
+// The pieces of the edges edges[first_open..] that cross local row r, into `row`. Crossings
+// come from each edge's own end points, clamped into its range (see the top of this file).
+void book_row(const std::vector<SweepEdge>& edges, std::size_t first_open, double r, std::vector<Record>& row) {
+    row.clear();
+    for (std::size_t j = first_open; j < edges.size() && edges[j].r0 <= r; ++j) {
+        const SweepEdge& e = edges[j];
+        if (!(r < e.r1)) continue;
+        const double y0 = std::max(e.p.y, r);
+        const double y1 = std::min(e.q.y, r + 1.0);
+        if (!(y1 > y0)) continue;
+        const double x0 = (y0 == e.p.y) ? e.p.x : clamp(e.p.x + (r - e.p.y) * e.dxdy, e.xlo, e.xhi);
+        const double x1 = (y1 == e.q.y) ? e.q.x : clamp(e.p.x + (r + 1.0 - e.p.y) * e.dxdy, e.xlo, e.xhi);
+        book_row_piece(row, e, x0, y0, x1, y1);
     }
 }
 
-// The records of one row, rec[i..] (sorted by key = row * stride + stored column), swept left
-// to right with the running cover: boundary cells to `cells`, whole interior cells to `runs`
-// (global row gy; gx0 is the global x of stored column 0). Returns the index after the row.
-std::size_t sweep_row(const std::vector<Record>& rec, std::size_t i, std::int64_t stride, std::int32_t gx0,
-                      std::int32_t gy, std::vector<Cell>& cells, std::vector<Run>& runs) {
-    const std::int64_t row = rec[i].key / stride;
+// The sorted pieces of one row swept left to right with the running cover: boundary cells to
+// `cells`, whole interior cells to `runs` (global row gy; gx0 is the global x of stored column 0).
+void sweep_row(const std::vector<Record>& rec, std::int32_t gx0, std::int32_t gy, std::vector<Cell>& cells,
+               std::vector<Run>& runs) {
     double cover_sum = 0.0;
     std::int64_t next = 0;
-    while (i < rec.size() && rec[i].key / stride == row) {
-        const std::int64_t k = rec[i].key % stride;
+    std::size_t i = 0;
+    while (i < rec.size()) {
+        const std::int64_t k = rec[i].key;
         double area = 0.0, cover = 0.0;
-        for (; i < rec.size() && rec[i].key == row * stride + k; ++i) {
+        for (; i < rec.size() && rec[i].key == k; ++i) {
             area += rec[i].area;
             cover += rec[i].cover;
         }
@@ -197,35 +189,35 @@ std::size_t sweep_row(const std::vector<Record>& rec, std::size_t i, std::int64_
         cover_sum += cover;
         next = k + 1;
     }
-    return i;
 }
 
 }  // namespace
 
-// The steps: the bounding box and its integer corner, the edge pieces booked per row, the
-// records sorted by row and column, each row swept.
+// The steps: the integer corner of the bounding box, the edges sorted by first row, then each
+// row: its pieces booked, sorted, swept.
 void rasterize_polygon(const Vec2* pts, std::size_t n, Scratch& scratch, std::vector<Cell>& cells,
                        std::vector<Run>& runs) {
     if (n < 3) return;
-    double xmin = pts[0].x, xmax = pts[0].x, ymin = pts[0].y, ymax = pts[0].y;
+    double xmin = pts[0].x, ymin = pts[0].y;
     for (std::size_t i = 1; i < n; ++i) {
         xmin = std::min(xmin, pts[i].x);
-        xmax = std::max(xmax, pts[i].x);
         ymin = std::min(ymin, pts[i].y);
-        ymax = std::max(ymax, pts[i].y);
     }
     const double ox = std::floor(xmin);
     const double oy = std::floor(ymin);
-    const std::int64_t ncols = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(xmax - ox)));
-    Accumulator acc{&scratch.records, ncols + 2};
-    scratch.records.clear();
-    book_edge_pieces(pts, n, ox, oy, acc);
-    sort_records(scratch, acc.stride, static_cast<std::size_t>(std::ceil(ymax - oy)) + 1);
-    const std::vector<Record>& rec = scratch.sorted;
+    std::vector<SweepEdge>& edges = scratch.edges;
+    collect_edges(pts, n, ox, oy, edges);
+    if (edges.empty()) return;
+    double last_row = edges[0].r1;
+    for (const SweepEdge& e : edges) last_row = std::max(last_row, e.r1);
     const std::int32_t gx0 = static_cast<std::int32_t>(ox) - 1;  // global x of stored column 0
-    for (std::size_t i = 0; i < rec.size();) {
-        const std::int32_t gy = static_cast<std::int32_t>(oy) + static_cast<std::int32_t>(rec[i].key / acc.stride);
-        i = sweep_row(rec, i, acc.stride, gx0, gy, cells, runs);
+    std::size_t first_open = 0;  // edges before it end above the current row
+    for (double r = edges[0].r0; r < last_row; r += 1.0) {
+        while (first_open < edges.size() && edges[first_open].r1 <= r) ++first_open;
+        book_row(edges, first_open, r, scratch.row);
+        if (scratch.row.empty()) continue;
+        sort_row(scratch.row);
+        sweep_row(scratch.row, gx0, static_cast<std::int32_t>(oy) + static_cast<std::int32_t>(r), cells, runs);
     }
 }
 
