@@ -53,8 +53,9 @@ struct SweepEdge {
 
 /// Scratch space reused across polygons (no allocation once warm).
 struct Scratch {
-    std::vector<SweepEdge> edges;  // sorted by first row
-    std::vector<Record> row;       // the pieces of the row being swept
+    std::vector<SweepEdge> edges;     // sorted by first row
+    std::vector<std::uint32_t> open;  // the edges crossing the current row, in that order
+    std::vector<Record> row;          // the pieces of the row being swept
 };
 
 /// Areas below this (in pixel areas) that remain in a cell are rounding residue of cancelling

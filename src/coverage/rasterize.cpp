@@ -140,13 +140,25 @@ void collect_edges(const Vec2* pts, std::size_t n, double ox, double oy, std::ve
     std::sort(edges.begin(), edges.end(), [](const SweepEdge& l, const SweepEdge& r) { return l.r0 < r.r0; });
 }
 
-// The pieces of the edges edges[first_open..] that cross local row r, into `row`. Crossings
-// come from each edge's own end points, clamped into its range (see the top of this file).
-void book_row(const std::vector<SweepEdge>& edges, std::size_t first_open, double r, std::vector<Record>& row) {
+// The open edges (those whose rows include r): the ones that ended above row r leave `open`, the
+// ones that start at row r join it (edges[next..] in first-row order). Each edge joins and leaves
+// once, so a polygon of n edges over h rows costs O(h + n + the pieces) however its edges are
+// spread; the order of `open` stays the first-row order, so the pieces are booked as before.
+void update_open_edges(const std::vector<SweepEdge>& edges, double r, std::size_t& next,
+                       std::vector<std::uint32_t>& open) {
+    open.erase(std::remove_if(open.begin(), open.end(), [&](std::uint32_t j) { return !(r < edges[j].r1); }),
+               open.end());
+    for (; next < edges.size() && edges[next].r0 <= r; ++next)
+        if (r < edges[next].r1) open.push_back(static_cast<std::uint32_t>(next));
+}
+
+// The pieces of the open edges in local row r, into `row`. Crossings come from each edge's own
+// end points, clamped into its range (see the top of this file).
+void book_row(const std::vector<SweepEdge>& edges, const std::vector<std::uint32_t>& open, double r,
+              std::vector<Record>& row) {
     row.clear();
-    for (std::size_t j = first_open; j < edges.size() && edges[j].r0 <= r; ++j) {
+    for (const std::uint32_t j : open) {
         const SweepEdge& e = edges[j];
-        if (!(r < e.r1)) continue;
         const double y0 = std::max(e.p.y, r);
         const double y1 = std::min(e.q.y, r + 1.0);
         if (!(y1 > y0)) continue;
@@ -211,10 +223,11 @@ void rasterize_polygon(const Vec2* pts, std::size_t n, Scratch& scratch, std::ve
     double last_row = edges[0].r1;
     for (const SweepEdge& e : edges) last_row = std::max(last_row, e.r1);
     const std::int32_t gx0 = static_cast<std::int32_t>(ox) - 1;  // global x of stored column 0
-    std::size_t first_open = 0;  // edges before it end above the current row
+    std::size_t next = 0;  // edges[next..] start below the current row
+    scratch.open.clear();
     for (double r = edges[0].r0; r < last_row; r += 1.0) {
-        while (first_open < edges.size() && edges[first_open].r1 <= r) ++first_open;
-        book_row(edges, first_open, r, scratch.row);
+        update_open_edges(edges, r, next, scratch.open);
+        book_row(edges, scratch.open, r, scratch.row);
         if (scratch.row.empty()) continue;
         sort_row(scratch.row);
         sweep_row(scratch.row, gx0, static_cast<std::int32_t>(oy) + static_cast<std::int32_t>(r), cells, runs);
