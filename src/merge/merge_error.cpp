@@ -270,6 +270,112 @@ Status improve_vertices(PolygonMesh& out, PolygonMoments& raster, const ImageVie
     return st;
 }
 
+// The state one error merge shares between its steps.
+struct ErrorMergeRun {
+    merge_detail::Merger& merger;
+    PolygonMoments& raster;
+    const ImageView& image;
+    const MergeOptions& merge_options;
+    const ErrorMeshOptions& options;
+    bool perturb;
+    ErrorMergeReport& report;
+};
+
+// The mesh must be consistent and lie inside the image its moments are measured on.
+Status check_mesh_in_image(const TriMesh& mesh, const ImageView& image) {
+    if (mesh.vertices.size() != mesh.kind.size() && !mesh.kind.empty())
+        return Status::error(StatusCode::invalid_argument, "error merge: kind/vertices sizes differ");
+    for (const Vec2& v : mesh.vertices) {
+        if (!(v.x >= -1e-9 && v.y >= -1e-9 && v.x <= image.width + 1e-9 && v.y <= image.height + 1e-9))
+            return Status::error(StatusCode::invalid_argument,
+                                 "error merge: a mesh vertex lies outside the image");
+    }
+    return Status::success();
+}
+
+// Threshold mode: every merge whose cost is at most max_merge_cost, cheapest first.
+Status merge_to_threshold(ErrorMergeRun& run, PolygonMesh& out, MergeReport& report) {
+    merge_detail::Merger& merger = run.merger;
+    ErrorMergeReport& error_report = run.report;
+    merger.set_target(0);
+    merger.stats.merges +=
+        merger.pass_cost(0, false, run.options.max_merge_cost, error_report.refused_by_cost);
+    merger.stats.faces_after_merge = merger.faces();
+    if (run.perturb)
+        merger.stats.perturb_merges +=
+            merger.pass_cost(0, true, run.options.max_merge_cost, error_report.refused_by_cost);
+    merger.snapshot(out, report);
+    const Status st =
+        improve_vertices(out, run.raster, run.image, run.merge_options, run.options, error_report);
+    if (!st) return st;
+    error_report.cost_merges = merger.stats.merges;
+    error_report.perturbed_merges = merger.stats.perturb_merges;
+    return Status::success();
+}
+
+// Merges down to target faces: cheapest merges first; stuck above the target, the paper's
+// perturbations in cost order, then star splits.
+void merge_down_to(ErrorMergeRun& run, std::size_t target, bool first) {
+    merge_detail::Merger& merger = run.merger;
+    const MergeOptions& merge_options = run.merge_options;
+    std::size_t unused = 0;
+    merger.set_target(target);
+    merger.stats.merges += merger.pass_cost(target, run.perturb, 0.0, unused);
+    if (first) merger.stats.faces_after_merge = merger.faces();
+    if (merger.faces() > target && run.perturb)
+        merger.stats.perturb_merges += merger.pass_cost(target, true, 0.0, unused);
+    for (int round = 0; merger.faces() > target && merge_options.split_stars &&
+                        round < merge_options.max_rounds;
+         ++round) {
+        const std::size_t before = merger.faces();
+        merger.pass_stars();
+        if (merger.faces() == before) break;
+        merger.recompute_regions();
+        merger.stats.merges += merger.pass_cost(target, false, 0.0, unused);
+        if (run.perturb) merger.stats.perturb_merges += merger.pass_cost(target, true, 0.0, unused);
+    }
+    if (merger.faces() > target) run.report.stuck = true;
+}
+
+// One fixed-count output: the merger's faces, their vertices optimised, then the trades.
+Status snapshot_count_output(ErrorMergeRun& run, PolygonMesh& out, MergeReport& report) {
+    run.merger.snapshot(out, report);
+    Status st =
+        improve_vertices(out, run.raster, run.image, run.merge_options, run.options, run.report);
+    if (!st) return st;
+    if (run.options.trades) {
+        std::size_t trades = 0;  // at most one per face (docs/error-mesh.md#fixed-count-trades)
+        st = merge_detail::trade_merges_for_splits(out, run.raster, run.merge_options.min_angle_deg,
+                                                   out.faces.size(), trades);
+        if (!st) return st;
+        run.report.trades += trades;
+    }
+    return Status::success();
+}
+
+// Fixed-count mode, largest count first: the merge goes down through every count once.
+Status merge_to_counts(ErrorMergeRun& run, const std::vector<std::size_t>& counts,
+                       std::vector<PolygonMesh>& outs, std::vector<MergeReport>& reports) {
+    std::vector<std::size_t> order(counts.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t x, std::size_t y) { return counts[x] > counts[y]; });
+    outs.resize(counts.size());
+    reports.resize(counts.size());
+    bool first = true;
+    for (std::size_t i : order) {
+        merge_down_to(run, std::max<std::size_t>(counts[i], 1), first);
+        first = false;
+        const Status st = snapshot_count_output(run, outs[i], reports[i]);
+        if (!st) return st;
+    }
+    const merge_detail::Merger& merger = run.merger;
+    run.report.cost_merges = merger.stats.merges;
+    run.report.perturbed_merges = merger.stats.perturb_merges;
+    run.report.star_splits = merger.stats.star_splits;
+    return Status::success();
+}
+
 }  // namespace
 
 Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOptions& merge_options,
@@ -295,13 +401,8 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
     merge_detail::Merger merger(merge_options, bound_rad);
     st = merger.build(mesh);
     if (!st) return st;
-    if (mesh.vertices.size() != mesh.kind.size() && !mesh.kind.empty())
-        return Status::error(StatusCode::invalid_argument, "error merge: kind/vertices sizes differ");
-    for (const Vec2& v : mesh.vertices) {
-        if (!(v.x >= -1e-9 && v.y >= -1e-9 && v.x <= image.width + 1e-9 && v.y <= image.height + 1e-9))
-            return Status::error(StatusCode::invalid_argument,
-                                 "error merge: a mesh vertex lies outside the image");
-    }
+    st = check_mesh_in_image(mesh, image);
+    if (!st) return st;
     PolygonMoments raster;
     st = raster.reset(std::move(pixels), channels, image.width, image.height);
     if (!st) return st;
@@ -310,67 +411,11 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
     merger.init_error(moments, raster);
 
     const bool perturb = merge_options.perturb && merge_options.perturb_distance_px > 0;
-    if (counts.empty()) {
-        // Threshold mode: every merge whose cost is at most max_merge_cost, cheapest first.
-        merger.set_target(0);
-        merger.stats.merges += merger.pass_cost(0, false, options.max_merge_cost, error_report.refused_by_cost);
-        merger.stats.faces_after_merge = merger.faces();
-        if (perturb)
-            merger.stats.perturb_merges +=
-                merger.pass_cost(0, true, options.max_merge_cost, error_report.refused_by_cost);
-        outs.resize(1);
-        reports.resize(1);
-        merger.snapshot(outs[0], reports[0]);
-        st = improve_vertices(outs[0], raster, image, merge_options, options, error_report);
-        if (!st) return st;
-        error_report.cost_merges = merger.stats.merges;
-        error_report.perturbed_merges = merger.stats.perturb_merges;
-        return Status::success();
-    }
-    // Largest count first: the merge goes down through every count once.
-    std::vector<std::size_t> order(counts.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t x, std::size_t y) { return counts[x] > counts[y]; });
-    outs.resize(counts.size());
-    reports.resize(counts.size());
-    std::size_t unused = 0;
-    bool first = true;
-    for (std::size_t i : order) {
-        const std::size_t target = std::max<std::size_t>(counts[i], 1);
-        merger.set_target(target);
-        merger.stats.merges += merger.pass_cost(target, perturb, 0.0, unused);
-        if (first) merger.stats.faces_after_merge = merger.faces();
-        first = false;
-        // Stuck above the target: the paper's perturbations, in cost order, then star splits.
-        if (merger.faces() > target && perturb)
-            merger.stats.perturb_merges += merger.pass_cost(target, true, 0.0, unused);
-        for (int round = 0; merger.faces() > target && merge_options.split_stars &&
-                            round < merge_options.max_rounds;
-             ++round) {
-            const std::size_t before = merger.faces();
-            merger.pass_stars();
-            if (merger.faces() == before) break;
-            merger.recompute_regions();
-            merger.stats.merges += merger.pass_cost(target, false, 0.0, unused);
-            if (perturb) merger.stats.perturb_merges += merger.pass_cost(target, true, 0.0, unused);
-        }
-        if (merger.faces() > target) error_report.stuck = true;
-        merger.snapshot(outs[i], reports[i]);
-        st = improve_vertices(outs[i], raster, image, merge_options, options, error_report);
-        if (!st) return st;
-        if (options.trades) {
-            std::size_t trades = 0;  // at most one per face (docs/error-mesh.md#fixed-count-trades)
-            st = merge_detail::trade_merges_for_splits(outs[i], raster, merge_options.min_angle_deg,
-                                                       outs[i].faces.size(), trades);
-            if (!st) return st;
-            error_report.trades += trades;
-        }
-    }
-    error_report.cost_merges = merger.stats.merges;
-    error_report.perturbed_merges = merger.stats.perturb_merges;
-    error_report.star_splits = merger.stats.star_splits;
-    return Status::success();
+    ErrorMergeRun run{merger, raster, image, merge_options, options, perturb, error_report};
+    if (!counts.empty()) return merge_to_counts(run, counts, outs, reports);
+    outs.resize(1);
+    reports.resize(1);
+    return merge_to_threshold(run, outs[0], reports[0]);
 }
 
 }  // namespace ccm
