@@ -129,27 +129,15 @@ std::vector<std::uint8_t> graph_mask(const Pslg& graph, std::int32_t w, std::int
     return mask;
 }
 
-}  // namespace
-
-Status error_steiner_points(const ImageView& gray, const Pslg& graph, std::size_t count,
-                            const ErrorMeshOptions& options, std::vector<Vec2>& points) {
-    points.clear();
-    Status st = check_view(gray, Limits{}, "error densify: image");
-    if (!st) return st;
-    if (!(options.min_cell_px >= 0.5) || !std::isfinite(options.min_cell_px) ||
-        !(options.graph_clearance_px >= 0) || !std::isfinite(options.graph_clearance_px))
-        return Status::error(StatusCode::invalid_argument, "error densify: options out of range");
-    const std::int32_t w = gray.width, h = gray.height;
-    if (count == 0) return Status::success();
-    count = std::min<std::size_t>(count, static_cast<std::size_t>(w) * h / 4 + 1);
-    const std::vector<double> samples = channel0(gray);
-    const Sat sat(samples, w, h, gray.type);
+// The quadtree's leaves, top-left first: the leaf of the largest SSE is split into four until
+// there are count leaves or none is larger than min_cell.
+std::vector<Cell> quadtree_leaves(const Sat& sat, std::int32_t w, std::int32_t h, std::size_t count,
+                                  std::int32_t min_cell) {
     // Root cells: the largest power of two that still gives about count / 4 roots, so the
     // splitting has room to follow the error.
     const double area = static_cast<double>(w) * h;
     std::int32_t root = 1;
     while (root < std::max(w, h) && area / (4.0 * root * root) > static_cast<double>(count) / 4.0) root *= 2;
-    const std::int32_t min_cell = static_cast<std::int32_t>(std::ceil(options.min_cell_px));
     std::priority_queue<Cell, std::vector<Cell>, CellOrder> open;
     std::vector<Cell> leaves;
     const auto add = [&](std::int32_t x, std::int32_t y, std::int32_t size) {
@@ -180,35 +168,61 @@ Status error_steiner_points(const ImageView& gray, const Pslg& graph, std::size_
     std::sort(leaves.begin(), leaves.end(), [](const Cell& a, const Cell& b) {
         return a.y != b.y ? a.y < b.y : a.x < b.x;
     });
-    const std::vector<std::uint8_t> mask = graph_mask(graph, w, h, options.graph_clearance_px);
-    const auto value = [&](std::int32_t x, std::int32_t y) {
-        return samples[static_cast<std::size_t>(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)];
-    };
-    for (const Cell& c : leaves) {
-        double cx = 0.5 * (c.x + std::min(w, c.x + c.size));
-        double cy = 0.5 * (c.y + std::min(h, c.y + c.size));
-        // In a leaf of 4 pixels or more, the pixel of the largest gradient in the middle half of
-        // the cell instead of its centre: a point on the edge that makes the cell's error lets
-        // the merge's edges follow that edge. The middle half keeps points of neighbouring
-        // leaves at least a quarter cell apart.
-        if (c.size >= 4 && c.sse > 0) {
-            double best = 0.0;
-            const std::int32_t q = c.size / 4;
-            for (std::int32_t y = c.y + q; y < std::min(h, c.y + c.size - q); ++y) {
-                for (std::int32_t x = c.x + q; x < std::min(w, c.x + c.size - q); ++x) {
-                    const double g = std::fabs(value(x + 1, y) - value(x - 1, y)) +
-                                     std::fabs(value(x, y + 1) - value(x, y - 1));
-                    if (g > best) best = g, cx = x + 0.5, cy = y + 0.5;
-                }
+    return leaves;
+}
+
+// A leaf's point: its centre or, in a leaf of 4 pixels or more, the pixel of the largest gradient
+// in the middle half of the cell: a point on the edge that makes the cell's error lets the
+// merge's edges follow that edge. The middle half keeps points of neighbouring leaves at least a
+// quarter cell apart.
+Vec2 leaf_point(const Cell& c, const std::vector<double>& samples, std::int32_t w, std::int32_t h) {
+    double cx = 0.5 * (c.x + std::min(w, c.x + c.size));
+    double cy = 0.5 * (c.y + std::min(h, c.y + c.size));
+    if (c.size >= 4 && c.sse > 0) {
+        const auto value = [&](std::int32_t x, std::int32_t y) {
+            return samples[static_cast<std::size_t>(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)];
+        };
+        double best = 0.0;
+        const std::int32_t q = c.size / 4;
+        for (std::int32_t y = c.y + q; y < std::min(h, c.y + c.size - q); ++y) {
+            for (std::int32_t x = c.x + q; x < std::min(w, c.x + c.size - q); ++x) {
+                const double g = std::fabs(value(x + 1, y) - value(x - 1, y)) +
+                                 std::fabs(value(x, y + 1) - value(x, y - 1));
+                if (g > best) best = g, cx = x + 0.5, cy = y + 0.5;
             }
         }
-        if (cx < options.graph_clearance_px || cy < options.graph_clearance_px ||
-            cx > w - options.graph_clearance_px || cy > h - options.graph_clearance_px)
+    }
+    return {cx, cy};
+}
+
+}  // namespace
+
+Status error_steiner_points(const ImageView& gray, const Pslg& graph, std::size_t count,
+                            const ErrorMeshOptions& options, std::vector<Vec2>& points) {
+    points.clear();
+    Status st = check_view(gray, Limits{}, "error densify: image");
+    if (!st) return st;
+    if (!(options.min_cell_px >= 0.5) || !std::isfinite(options.min_cell_px) ||
+        !(options.graph_clearance_px >= 0) || !std::isfinite(options.graph_clearance_px))
+        return Status::error(StatusCode::invalid_argument, "error densify: options out of range");
+    const std::int32_t w = gray.width, h = gray.height;
+    if (count == 0) return Status::success();
+    count = std::min<std::size_t>(count, static_cast<std::size_t>(w) * h / 4 + 1);
+    const std::vector<double> samples = channel0(gray);
+    const Sat sat(samples, w, h, gray.type);
+    const std::int32_t min_cell = static_cast<std::int32_t>(std::ceil(options.min_cell_px));
+    const std::vector<Cell> leaves = quadtree_leaves(sat, w, h, count, min_cell);
+    const std::vector<std::uint8_t> mask = graph_mask(graph, w, h, options.graph_clearance_px);
+    const double clearance = options.graph_clearance_px;
+    for (const Cell& c : leaves) {
+        const Vec2 p = leaf_point(c, samples, w, h);
+        // Within the clearance of the border or of G: left out (see the top of this file).
+        if (p.x < clearance || p.y < clearance || p.x > w - clearance || p.y > h - clearance)
             continue;
-        const std::int32_t px = std::min(w - 1, static_cast<std::int32_t>(cx));
-        const std::int32_t py = std::min(h - 1, static_cast<std::int32_t>(cy));
+        const std::int32_t px = std::min(w - 1, static_cast<std::int32_t>(p.x));
+        const std::int32_t py = std::min(h - 1, static_cast<std::int32_t>(p.y));
         if (mask[static_cast<std::size_t>(py) * w + px]) continue;
-        points.push_back({cx, cy});
+        points.push_back(p);
     }
     return Status::success();
 }
