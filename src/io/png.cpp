@@ -261,6 +261,43 @@ void filter_band(const ImageView& image, std::size_t y0, std::size_t y1, std::si
     }
 }
 
+// The signature and the IHDR chunk (section 11.2.2) of an 8- or 16-bit image.
+void write_png_header(const ImageView& image, std::vector<std::uint8_t>& out) {
+    static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    out.insert(out.end(), kSignature, kSignature + 8);
+    std::uint8_t ihdr[13];
+    for (int i = 0; i < 4; ++i) {
+        ihdr[i] = static_cast<std::uint8_t>(static_cast<std::uint32_t>(image.width) >> (24 - 8 * i));
+        ihdr[4 + i] = static_cast<std::uint8_t>(static_cast<std::uint32_t>(image.height) >> (24 - 8 * i));
+    }
+    static constexpr std::uint8_t kColourType[5] = {0, 0, 4, 2, 6};  // by channel count
+    ihdr[8] = image.type == SampleType::u16 ? 16 : 8;
+    ihdr[9] = kColourType[image.channels];
+    ihdr[10] = 0;  // deflate
+    ihdr[11] = 0;  // adaptive filtering
+    ihdr[12] = 0;  // no interlace
+    write_chunk(out, "IHDR", ihdr, sizeof ihdr);
+}
+
+// The last band's end of the zlib stream, the Adler-32 of the whole (combined from the bands'
+// own), then every band's chunks appended to out, each released as soon as it is copied.
+void append_png_bands(std::vector<PngBand>& band, std::vector<std::uint8_t>& out) {
+    const std::size_t bands = band.size();
+    std::uint32_t adler = band[0].adler;
+    for (std::size_t b = 1; b < bands; ++b) adler = detail::adler32_combine(adler, band[b].adler, band[b].size);
+    std::vector<std::uint8_t>& tail = band[bands - 1].chunks;
+    for (int shift = 24; shift >= 0; shift -= 8) tail.push_back(static_cast<std::uint8_t>(adler >> shift));
+    split_into_idat_chunks(tail, 0);
+
+    std::size_t total = out.size() + 12;
+    for (const PngBand& piece : band) total += piece.chunks.size();
+    out.reserve(total);
+    for (PngBand& piece : band) {
+        out.insert(out.end(), piece.chunks.begin(), piece.chunks.end());
+        piece.chunks = std::vector<std::uint8_t>();
+    }
+}
+
 }  // namespace
 
 Status detail::encode_png_with(const ImageView& image, const DeflateOptions& options, int threads,
@@ -286,20 +323,7 @@ Status detail::encode_png_with(const ImageView& image, const DeflateOptions& opt
     if (row_bytes + 1 > (std::numeric_limits<std::size_t>::max() - 1) / h)
         return Status::error(StatusCode::limit_exceeded, "PNG encoder input: image too large to encode");
 
-    static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-    out.insert(out.end(), kSignature, kSignature + 8);
-    std::uint8_t ihdr[13];
-    for (int i = 0; i < 4; ++i) {
-        ihdr[i] = static_cast<std::uint8_t>(static_cast<std::uint32_t>(image.width) >> (24 - 8 * i));
-        ihdr[4 + i] = static_cast<std::uint8_t>(static_cast<std::uint32_t>(image.height) >> (24 - 8 * i));
-    }
-    static constexpr std::uint8_t kColourType[5] = {0, 0, 4, 2, 6};  // by channel count
-    ihdr[8] = sixteen ? 16 : 8;
-    ihdr[9] = kColourType[nc];
-    ihdr[10] = 0;  // deflate
-    ihdr[11] = 0;  // adaptive filtering
-    ihdr[12] = 0;  // no interlace
-    write_chunk(out, "IHDR", ihdr, sizeof ihdr);
+    write_png_header(image, out);
 
     // Bands of whole rows, compressed on their own and joined by sync flushes (deflate_piece)
     // into one zlib stream: the first band carries the zlib header, the last the final block
@@ -330,19 +354,7 @@ Status detail::encode_png_with(const ImageView& image, const DeflateOptions& opt
         detail::deflate_piece(sc.filtered.data(), piece.size, last, piece.chunks, deflate);
         if (!last) split_into_idat_chunks(piece.chunks, 0);
     });
-    std::uint32_t adler = band[0].adler;
-    for (std::size_t b = 1; b < bands; ++b) adler = detail::adler32_combine(adler, band[b].adler, band[b].size);
-    std::vector<std::uint8_t>& tail = band[bands - 1].chunks;
-    for (int shift = 24; shift >= 0; shift -= 8) tail.push_back(static_cast<std::uint8_t>(adler >> shift));
-    split_into_idat_chunks(tail, 0);
-
-    std::size_t total = out.size() + 12;
-    for (const PngBand& piece : band) total += piece.chunks.size();
-    out.reserve(total);
-    for (PngBand& piece : band) {
-        out.insert(out.end(), piece.chunks.begin(), piece.chunks.end());
-        piece.chunks = std::vector<std::uint8_t>();  // released as soon as it is copied
-    }
+    append_png_bands(band, out);
     write_chunk(out, "IEND", nullptr, 0);
     return Status::success();
 }
