@@ -93,6 +93,34 @@ namespace {
 
 constexpr int kMaxLevels = 8;
 
+// The span [ylo, yhi] of the rectangle (corners cxs, cys) on column xd; false if the column
+// misses it.
+inline bool rect_column_span(const double* cxs, const double* cys, double xd, double& ylo, double& yhi) {
+    ylo = std::numeric_limits<double>::infinity();
+    yhi = -ylo;
+    for (int e = 0; e < 4; ++e) {
+        const int e2 = (e + 1) & 3;
+        // Each edge is interpolated from its left end: on the short sides, where the
+        // region's extreme pixels lie exactly on the boundary, the rounding then decides as
+        // LSD 1.6's does in more cases (measured on the reference photos).
+        double px = cxs[e], py = cys[e], qx = cxs[e2], qy = cys[e2];
+        if (px > qx) {
+            std::swap(px, qx);
+            std::swap(py, qy);
+        }
+        if (xd < px || xd > qx) continue;
+        if (px == qx) {
+            ylo = std::min(ylo, std::min(py, qy));
+            yhi = std::max(yhi, std::max(py, qy));
+        } else {
+            const double y = py + (xd - px) * (qy - py) / (qx - px);
+            ylo = std::min(ylo, y);
+            yhi = std::max(yhi, y);
+        }
+    }
+    return ylo <= yhi;
+}
+
 // Number n of the rectangle's pixels inside the image, and k[j] of them aligned with the
 // rectangle at precision prec[j], for m <= kMaxLevels precisions at once: the stages of the
 // improvement that only change the precision share one pass over the pixels.
@@ -125,29 +153,8 @@ int rect_count(const Field& f, const Rect& r, const double* prec, int m, int* k)
     const std::size_t sw = static_cast<std::size_t>(f.width);
     const double y_limit = static_cast<double>(f.height - 1);
     for (double xd = x_lo; xd <= x_hi; xd += 1.0) {
-        double ylo = std::numeric_limits<double>::infinity();
-        double yhi = -ylo;
-        for (int e = 0; e < 4; ++e) {
-            const int e2 = (e + 1) & 3;
-            // Each edge is interpolated from its left end: on the short sides, where the
-            // region's extreme pixels lie exactly on the boundary, the rounding then decides as
-            // LSD 1.6's does in more cases (measured on the reference photos).
-            double px = cxs[e], py = cys[e], qx = cxs[e2], qy = cys[e2];
-            if (px > qx) {
-                std::swap(px, qx);
-                std::swap(py, qy);
-            }
-            if (xd < px || xd > qx) continue;
-            if (px == qx) {
-                ylo = std::min(ylo, std::min(py, qy));
-                yhi = std::max(yhi, std::max(py, qy));
-            } else {
-                const double y = py + (xd - px) * (qy - py) / (qx - px);
-                ylo = std::min(ylo, y);
-                yhi = std::max(yhi, y);
-            }
-        }
-        if (!(ylo <= yhi)) continue;
+        double ylo, yhi;
+        if (!rect_column_span(cxs, cys, xd, ylo, yhi)) continue;
         const double y0 = std::max(std::ceil(ylo), 0.0);
         const double y1 = std::min(std::floor(yhi), y_limit);
         if (y0 > y1) continue;
