@@ -156,19 +156,9 @@ std::uint32_t reverse_bits(std::uint32_t code, int length) {
     return r;
 }
 
-// Code lengths (0 = unused) for `n` symbols with frequencies `freq`, none longer than max_bits.
-void huffman_lengths(const std::uint32_t* freq, int n, int max_bits, std::uint8_t* lengths) {
-    std::fill(lengths, lengths + n, std::uint8_t{0});
-    std::vector<int> leaves;
-    for (int i = 0; i < n; ++i)
-        if (freq[i] > 0) leaves.push_back(i);
-    if (leaves.empty()) return;
-    if (leaves.size() == 1) {
-        lengths[leaves[0]] = 1;
-        return;
-    }
-    // Total order (frequency, then symbol) so the code never depends on sort stability.
-    std::sort(leaves.begin(), leaves.end(), [&](int a, int b) { return freq[a] != freq[b] ? freq[a] < freq[b] : a < b; });
+// Depths in the Huffman tree of the leaves, sorted by (frequency, symbol); the depths of the
+// internal nodes follow them.
+std::vector<int> huffman_depths(const std::uint32_t* freq, const std::vector<int>& leaves) {
     const int m = static_cast<int>(leaves.size());
     // Nodes 0..m-1 are the sorted leaves, m..2m-2 internal nodes in creation order (so their
     // weights come out sorted and two queues replace a heap).
@@ -190,7 +180,43 @@ void huffman_lengths(const std::uint32_t* freq, int n, int max_bits, std::uint8_
     }
     std::vector<int> depth(2 * m - 1, 0);
     for (int j = 2 * m - 3; j >= 0; --j) depth[j] = depth[parent[j]] + 1;
+    return depth;
+}
 
+// Clamping shortened codes, so the Kraft sum of count[len] codes of each length is > 1. Each round
+// removes one code of the maximum length and splits a shorter leaf into two one level deeper: the
+// number of codes stays the same and the sum drops by exactly 2^-max_bits.
+void restore_kraft_sum(std::array<int, 64>& count, int max_bits) {
+    std::uint64_t total = 0;
+    for (int len = 1; len <= max_bits; ++len) total += static_cast<std::uint64_t>(count[len]) << (max_bits - len);
+    while (total > (std::uint64_t{1} << max_bits)) {
+        --count[max_bits];
+        for (int len = max_bits - 1; len >= 1; --len) {
+            if (count[len] > 0) {
+                --count[len];
+                count[len + 1] += 2;
+                break;
+            }
+        }
+        --total;
+    }
+}
+
+// Code lengths (0 = unused) for `n` symbols with frequencies `freq`, none longer than max_bits.
+void huffman_lengths(const std::uint32_t* freq, int n, int max_bits, std::uint8_t* lengths) {
+    std::fill(lengths, lengths + n, std::uint8_t{0});
+    std::vector<int> leaves;
+    for (int i = 0; i < n; ++i)
+        if (freq[i] > 0) leaves.push_back(i);
+    if (leaves.empty()) return;
+    if (leaves.size() == 1) {
+        lengths[leaves[0]] = 1;
+        return;
+    }
+    // Total order (frequency, then symbol) so the code never depends on sort stability.
+    std::sort(leaves.begin(), leaves.end(), [&](int a, int b) { return freq[a] != freq[b] ? freq[a] < freq[b] : a < b; });
+    const int m = static_cast<int>(leaves.size());
+    const std::vector<int> depth = huffman_depths(freq, leaves);
     std::array<int, 64> count{};
     bool overflow = false;
     for (int i = 0; i < m; ++i) {
@@ -201,24 +227,7 @@ void huffman_lengths(const std::uint32_t* freq, int n, int max_bits, std::uint8_
         }
         ++count[d];
     }
-    if (overflow) {
-        // Clamping shortened codes, so the Kraft sum is now > 1. Each round removes one code of
-        // the maximum length and splits a shorter leaf into two one level deeper: the number of
-        // codes stays the same and the sum drops by exactly 2^-max_bits.
-        std::uint64_t total = 0;
-        for (int len = 1; len <= max_bits; ++len) total += static_cast<std::uint64_t>(count[len]) << (max_bits - len);
-        while (total > (std::uint64_t{1} << max_bits)) {
-            --count[max_bits];
-            for (int len = max_bits - 1; len >= 1; --len) {
-                if (count[len] > 0) {
-                    --count[len];
-                    count[len + 1] += 2;
-                    break;
-                }
-            }
-            --total;
-        }
-    }
+    if (overflow) restore_kraft_sum(count, max_bits);
     // Longest codes to the rarest symbols.
     int index = 0;
     for (int len = max_bits; len >= 1; --len)
