@@ -85,6 +85,21 @@ Status stb_error(const std::string& name, const char* stage) {
                          name + ": cannot " + stage + " image (stb_image: " + reason + ")");
 }
 
+// Radiance (HDR) is linear with 1.0 = reference white; the pipeline reads floats on the
+// 0..255 scale of 8-bit images, so 1.0 becomes 255. Clamped to the float range so every
+// sample is finite.
+void copy_hdr_samples(const float* src, Image& img) {
+    float* dst = img.f32_data();
+    const std::size_t n = img.bytes.size() / sizeof(float);
+    constexpr double kMax = 3.4028234663852886e38;  // FLT_MAX
+    for (std::size_t i = 0; i < n; ++i) {
+        double v = static_cast<double>(src[i]) * 255.0;
+        if (!(v >= 0.0)) v = 0.0;  // negatives and NaN (RGBE cannot encode either)
+        if (v > kMax) v = kMax;
+        dst[i] = static_cast<float>(v);
+    }
+}
+
 }  // namespace
 
 Status load_image_from_memory(const void* data, std::size_t size, Image& out, const Limits& limits,
@@ -131,23 +146,10 @@ Status load_image_from_memory(const void* data, std::size_t size, Image& out, co
     Image img;
     s = img.resize(dw, dh, dc, type, limits);
     if (!s) return Status::error(s.code, name + ": " + s.message);
-    if (type == SampleType::f32) {
-        // Radiance (HDR) is linear with 1.0 = reference white; the pipeline reads floats on the
-        // 0..255 scale of 8-bit images, so 1.0 becomes 255. Clamped to the float range so every
-        // sample is finite.
-        const float* src = static_cast<const float*>(pixels.p);
-        float* dst = img.f32_data();
-        const std::size_t n = img.bytes.size() / sizeof(float);
-        constexpr double kMax = 3.4028234663852886e38;  // FLT_MAX
-        for (std::size_t i = 0; i < n; ++i) {
-            double v = static_cast<double>(src[i]) * 255.0;
-            if (!(v >= 0.0)) v = 0.0;  // negatives and NaN (RGBE cannot encode either)
-            if (v > kMax) v = kMax;
-            dst[i] = static_cast<float>(v);
-        }
-    } else {
+    if (type == SampleType::f32)
+        copy_hdr_samples(static_cast<const float*>(pixels.p), img);
+    else
         std::memcpy(img.bytes.data(), pixels.p, img.bytes.size());
-    }
     out = std::move(img);
     return Status::success();
 }
