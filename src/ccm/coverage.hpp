@@ -157,6 +157,10 @@ public:
     /// magnitude < 2^30; parts outside the image count for nothing) to m[0 .. stride()). Fewer
     /// than 3 points, or an empty object, add nothing.
     void add(const Vec2* pts, std::size_t n, double* m);
+    /// Adds weight × the moments of the whole pixels x0 .. x1-1 of row y (each pixel counted
+    /// with area 1) to m[0 .. stride()), from the per-row prefix sums: O(channels), whatever the
+    /// run's length. Pre: 0 <= y < height, 0 <= x0 <= x1 <= width.
+    void add_row_run(std::int32_t y, std::int32_t x0, std::int32_t x1, double weight, double* m) const;
     /// Sample of channel c at pixel y * width + x. Pre: both in range.
     float sample(std::size_t pixel, std::int32_t c) const { return samples_[pixel * channels_ + c]; }
 

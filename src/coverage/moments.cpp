@@ -69,25 +69,29 @@ Status PolygonMoments::reset(std::vector<float> samples, std::int32_t channels, 
     return Status::success();
 }
 
+void PolygonMoments::add_row_run(std::int32_t y, std::int32_t x0, std::int32_t x1, double weight,
+                                 double* m) const {
+    const std::size_t row = 2 * static_cast<std::size_t>(channels_) * (static_cast<std::size_t>(width_) + 1);
+    m[0] += weight * (x1 - x0);
+    for (std::int32_t c = 0; c < channels_; ++c) {
+        const double* s1 = &prefix_[y * row + 2 * c * (width_ + 1)];
+        const double* s2 = s1 + width_ + 1;
+        m[1 + c] += weight * (s1[x1] - s1[x0]);
+        m[1 + channels_ + c] += weight * (s2[x1] - s2[x0]);
+    }
+}
+
 void PolygonMoments::add(const Vec2* pts, std::size_t n, double* m) {
     if (n < 3 || channels_ == 0) return;
     const double sign = twice_signed_area(pts, n) < 0 ? -1.0 : 1.0;
     sweep(pts, n);
     const std::vector<raster::Cell>& cells = scratch_->cells;
     const std::vector<raster::Run>& runs = scratch_->runs;
-    const std::size_t row = 2 * static_cast<std::size_t>(channels_) * (static_cast<std::size_t>(width_) + 1);
     for (const raster::Run& r : runs) {
         if (r.y < 0 || r.y >= height_) continue;
         const std::int32_t x0 = std::max(r.x0, 0), x1 = std::min(r.x1, width_);
         if (x1 <= x0) continue;
-        const double a = sign * r.winding;
-        m[0] += a * (x1 - x0);
-        for (std::int32_t c = 0; c < channels_; ++c) {
-            const double* s1 = &prefix_[r.y * row + 2 * c * (width_ + 1)];
-            const double* s2 = s1 + width_ + 1;
-            m[1 + c] += a * (s1[x1] - s1[x0]);
-            m[1 + channels_ + c] += a * (s2[x1] - s2[x0]);
-        }
+        add_row_run(r.y, x0, x1, sign * r.winding, m);
     }
     // Unsigned comparisons reject negative and too large coordinates at once; the gray case
     // (one channel, the usual one) has its own loop. Same terms in the same order either way.

@@ -101,21 +101,7 @@ struct LargestGainFirst {  // ties: exact, then ranked, then bounds, then by fac
 class TradeRowSums {
 public:
     TradeRowSums(const PolygonMoments& moments, std::int32_t width, std::int32_t height)
-        : channels_(moments.channels()), width_(width), height_(height),
-          row_(2 * static_cast<std::size_t>(channels_) * (static_cast<std::size_t>(width) + 1)) {
-        prefix_.assign(row_ * static_cast<std::size_t>(height), 0.0);
-        for (std::int32_t y = 0; y < height; ++y) {
-            for (std::int32_t c = 0; c < channels_; ++c) {
-                double* s1 = &prefix_[y * row_ + 2 * c * (width + 1)];
-                double* s2 = s1 + width + 1;
-                for (std::int32_t x = 0; x < width; ++x) {
-                    const double v = moments.sample(static_cast<std::size_t>(y) * width + x, c);
-                    s1[x + 1] = s1[x] + v;
-                    s2[x + 1] = s2[x] + v * v;
-                }
-            }
-        }
-    }
+        : moments_(moments), width_(width), height_(height) {}
     /// Adds the centre-sampled moments of the convex polygon pts[0..n-1] to m (stride of the
     /// moments: Σa, Σa·I_c, Σa·I_c²).
     void add(const Vec2* pts, std::size_t n, double* m) const {
@@ -137,20 +123,13 @@ public:
             const std::int32_t x0 = std::max<std::int32_t>(0, static_cast<std::int32_t>(std::ceil(xl - 0.5)));
             const std::int32_t x1 = std::min<std::int32_t>(width_, static_cast<std::int32_t>(std::ceil(xr - 0.5)));
             if (x1 <= x0) continue;
-            m[0] += x1 - x0;
-            for (std::int32_t c = 0; c < channels_; ++c) {
-                const double* s1 = &prefix_[y * row_ + 2 * c * (width_ + 1)];
-                const double* s2 = s1 + width_ + 1;
-                m[1 + c] += s1[x1] - s1[x0];
-                m[1 + channels_ + c] += s2[x1] - s2[x0];
-            }
+            moments_.add_row_run(y, x0, x1, 1.0, m);
         }
     }
 
 private:
-    std::int32_t channels_, width_, height_;
-    std::size_t row_;
-    std::vector<double> prefix_;  // per row and channel: W + 1 sums of I, then W + 1 of I²
+    const PolygonMoments& moments_;  // its per-row prefix sums
+    std::int32_t width_, height_;
 };
 
 class FaceTrader {
