@@ -1,5 +1,5 @@
 // tests/test_findings.cpp — regression tests for what fuzzing found in image decoding (issue 9,
-// findings 1-3; the inputs are in tests/data/findings) and for what the fuzzing harnesses of
+// findings 1-5; the inputs are in tests/data/findings) and for what the fuzzing harnesses of
 // tests/fuzz rely on: ccm refuses each input in its own checks with a clear decode_error, and the
 // vendored stb_image refuses it on its own too (its patches, third_party/stb/PROVENANCE.txt).
 // SPDX-License-Identifier: MIT
@@ -105,6 +105,32 @@ TEST_CASE("finding 3: an HDR run of length zero (CVE-2021-42715) is refused, not
     CHECK(contains(load(good.substr(0, good.size() - 1)).message, "truncated HDR"));
     // Flat (old-style) data must be complete too.
     CHECK(contains(load(header + "abc").message, "truncated HDR"));
+}
+
+TEST_CASE("findings 4 and 5: PSD white-matte removal stays in range; 16-bit PSD stays 16-bit", "[findings][io]") {
+    // stb_image undoes PSD's white matte with c / a + 255 (1 - 1 / a). A black pixel at alpha 1
+    // gives -64770, and converting that to an 8-bit sample is undefined behaviour (UBSan:
+    // "outside the range of representable values"); g++ -O2 on x86-64 made it white. Patch 4
+    // clamps it to 0.
+    // The 16-bit file is also finding 5: stb's 16-bit test for PSD skipped the width and height
+    // inside sizeof (so never read them) and took the height's high half for the depth: every
+    // 16-bit PSD came out 8-bit. Patch 5 reads them.
+    for (const char* name : {"psd-matte-range.psd", "psd-matte-range-16.psd"}) {
+        INFO(name);
+        const bool sixteen = std::strstr(name, "-16") != nullptr;
+        ccm::Image img;
+        REQUIRE(ccm::load_image(kFindings + name, img).ok());
+        REQUIRE(img.width == 2);
+        REQUIRE(img.channels == 4);
+        CHECK(img.type == (sixteen ? ccm::SampleType::u16 : ccm::SampleType::u8));
+        const ccm::ImageView v = img.view();
+        const double white = sixteen ? 65535.0 : 255.0;
+        for (int c = 0; c < 3; ++c) {
+            CHECK(v.at(0, 0, c) == 0.0);    // black stays black
+            CHECK(v.at(1, 0, c) == white);  // white stays white
+        }
+        CHECK(v.at(0, 0, 3) == 1.0);
+    }
 }
 
 TEST_CASE("stb_image: the PNM patch refuses header numbers past INT_MAX", "[findings][io]") {

@@ -1,5 +1,5 @@
 // io/load_stb.cpp — load_image / load_image_from_memory (ccm/io.hpp, "Reading images") on top
-// of stb_image 2.27 with three security patches (third_party/stb/PROVENANCE.txt). The ONLY translation unit that defines
+// of stb_image 2.27 with five patches (third_party/stb/PROVENANCE.txt). The ONLY translation unit that defines
 // STB_IMAGE_IMPLEMENTATION.
 //
 // How stb_image is configured, and why:
