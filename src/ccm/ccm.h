@@ -74,7 +74,7 @@ typedef enum ccm_sample_type {
 
 typedef struct ccm_image ccm_image;
 
-/* Decodes an image file (PNG, JPEG, PGM/PPM, BMP, TGA, GIF, PSD, HDR). 16-bit PNG/PGM stay
+/* Decodes an image file (PNG, JPEG, PGM/PPM, BMP, TGA, GIF, PSD, HDR). 16-bit PNG/PGM/PSD stay
  * 16-bit, HDR becomes f32, the rest 8-bit; channels as stored (1 gray, 2 gray+alpha, 3 RGB,
  * 4 RGBA). Errors: CCM_INVALID_ARGUMENT (NULL path or out), CCM_IO_ERROR, CCM_DECODE_ERROR,
  * CCM_LIMIT_EXCEEDED (larger than the default limits). */

@@ -39,7 +39,7 @@ inline Status write_file(const std::string& path, const std::string& text) {
 // Reading images
 // ---------------------------------------------------------------------------------------------
 
-/// Decode an image file. 16-bit PNG/PGM stay 16-bit (SampleType::u16), HDR becomes f32 on the
+/// Decode an image file. 16-bit PNG/PGM/PSD stay 16-bit (SampleType::u16), HDR becomes f32 on the
 /// 0..255 scale (radiance 1.0 → 255), the rest 8-bit; channels as stored (1..4; GIF always 4). Errors: io_error (missing, unreadable), decode_error (empty,
 /// truncated, corrupt, unsupported format), limit_exceeded (larger than `limits`, checked from the
 /// header before decoding). On error `out` is left empty.
