@@ -98,37 +98,57 @@ struct Symbol {
     std::uint16_t dist;
 };
 
-// LSB-first bit packing (section 3.1.1). Bits collect in a 64-bit buffer and leave it four
-// bytes at a time into space grown in large steps: a capacity check per byte (push_back) was a
-// tenth of the PNG encoder's time. The bytes are the same as with byte-wise output.
+// Eight bytes stored little-endian on every host (one store where the host is little-endian).
+inline void store64le(std::uint8_t* p, std::uint64_t v) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    v = __builtin_bswap64(v);
+#endif
+    std::memcpy(p, &v, 8);
+}
+
+// LSB-first bit packing (section 3.1.1). Bits collect in a 64-bit buffer; after every flush it
+// holds fewer than 8 bits, and a flush stores all eight buffer bytes at once and advances by the
+// whole bytes among them (the bytes past those are zeros and are overwritten later): no branch
+// on the bit count, one store per symbol instead of one per 32 bits behind a test. The bytes are
+// the same as with byte-wise output. Writers of many symbols reserve room once (reserve) and
+// then use append / flush_unchecked; put checks the room itself.
 class BitWriter {
 public:
     explicit BitWriter(std::vector<std::uint8_t>& out) : out_(out), pos_(out.size()) {}
-    // count <= 32, and the buffer holds < 32 bits between calls, so it never overflows.
-    void put(std::uint32_t bits, int count) {
-        buffer_ |= static_cast<std::uint64_t>(bits) << count_;
+    // count <= 56 bits in all between flushes (the buffer holds < 8 after one).
+    void append(std::uint64_t bits, int count) {
+        buffer_ |= bits << count_;
         count_ += count;
-        if (count_ >= 32) {
-            if (out_.size() - pos_ < 4) grow();
-            std::uint8_t* d = out_.data() + pos_;
-            d[0] = static_cast<std::uint8_t>(buffer_);
-            d[1] = static_cast<std::uint8_t>(buffer_ >> 8);
-            d[2] = static_cast<std::uint8_t>(buffer_ >> 16);
-            d[3] = static_cast<std::uint8_t>(buffer_ >> 24);
-            pos_ += 4;
-            buffer_ >>= 32;
-            count_ -= 32;
-        }
     }
-    // Pads to a byte boundary and writes out the whole bytes still buffered.
+    // Needs 8 bytes of room at pos_ (reserve).
+    void flush_unchecked() {
+        store64le(out_.data() + pos_, buffer_);
+        const int bytes = count_ >> 3;
+        pos_ += static_cast<std::size_t>(bytes);
+        buffer_ >>= 8 * bytes;  // < 64: count_ <= 63
+        count_ &= 7;
+    }
+    // Room for `bytes` more bytes of output and the 8-byte store of each flush.
+    void reserve(std::size_t bytes) {
+        if (out_.size() - pos_ < bytes + 8) grow(bytes + 8);
+    }
+    // count <= 32.
+    void put(std::uint32_t bits, int count) {
+        reserve(8);
+        append(bits, count);
+        flush_unchecked();
+    }
+    // Pads to a byte boundary (zeros: the buffer's bits above count_ are zero).
     void align() {
-        if (count_ % 8) put(0, 8 - count_ % 8);
-        while (count_ > 0) {
-            if (out_.size() == pos_) grow();
-            out_[pos_++] = static_cast<std::uint8_t>(buffer_);
-            buffer_ >>= 8;
-            count_ -= 8;
-        }
+        count_ = (count_ + 7) & ~7;
+        reserve(8);
+        flush_unchecked();
+    }
+    // Whole bytes on a byte boundary (call after align).
+    void put_bytes(const std::uint8_t* data, std::size_t n) {
+        reserve(n);
+        if (n) std::memcpy(out_.data() + pos_, data, n);
+        pos_ += n;
     }
     // Aligns and gives `out` its final size (call once, at the end).
     void finish() {
@@ -137,10 +157,12 @@ public:
     }
 
 private:
-    // By an eighth (at least 64 KiB): resize writes zeros into what it adds, so growing by
-    // doubling made up to twice the stream resident; the vector's capacity still grows
-    // geometrically, so the reallocations stay amortised.
-    void grow() { out_.resize(pos_ + std::max<std::size_t>(std::size_t{1} << 16, pos_ / 8)); }
+    // By an eighth (at least 64 KiB, at least `need`): resize writes zeros into what it adds, so
+    // growing by doubling made up to twice the stream resident; the vector's capacity still
+    // grows geometrically, so the reallocations stay amortised.
+    void grow(std::size_t need) {
+        out_.resize(pos_ + std::max({std::size_t{1} << 16, pos_ / 8, need}));
+    }
     std::vector<std::uint8_t>& out_;
     std::size_t pos_;
     std::uint64_t buffer_ = 0;
@@ -360,21 +382,43 @@ void plan_dynamic(const std::uint32_t* lit_freq, const std::uint32_t* dist_freq,
     plan.bits = bits + data_bits(lit_freq, dist_freq, plan.codes);
 }
 
+// A length's code and extra bits as one bit string (code first, as section 3.2.5 orders them),
+// for lengths 0..kMaxMatch (0..2 unused): one table look-up per match instead of three.
+struct LengthCodes {
+    std::array<std::uint32_t, kMaxMatch + 1> bits{};
+    std::array<std::uint8_t, kMaxMatch + 1> count{};
+};
+
+void make_length_codes(const Codes& c, LengthCodes& t) {
+    for (int len = kMinMatch; len <= kMaxMatch; ++len) {
+        const int li = kLengthIndex[len];
+        const int code_len = c.lit_len[257 + li];
+        t.bits[len] = c.lit_code[257 + li] | (static_cast<std::uint32_t>(len - kLengthBase[li]) << code_len);
+        t.count[len] = static_cast<std::uint8_t>(code_len + kLengthExtra[li]);
+    }
+}
+
+// At most 15 + 5 bits of length and 15 + 13 of distance: 48 bits a symbol, so one flush each.
+constexpr std::size_t kMaxSymbolBytes = 6;
+
 void write_symbols(BitWriter& w, const Symbol* symbols, std::size_t count, const Codes& c) {
+    LengthCodes lengths;
+    make_length_codes(c, lengths);
+    w.reserve(count * kMaxSymbolBytes + 8);
     for (std::size_t k = 0; k < count; ++k) {
         const Symbol s = symbols[k];
         if (s.dist == 0) {
-            w.put(c.lit_code[s.value], c.lit_len[s.value]);
-            continue;
+            w.append(c.lit_code[s.value], c.lit_len[s.value]);
+        } else {
+            w.append(lengths.bits[s.value], lengths.count[s.value]);
+            const int di = dist_code(s.dist);
+            const std::uint64_t extra = static_cast<std::uint64_t>(s.dist - kDistBase[di]);
+            w.append(c.dist_code[di] | (extra << c.dist_len[di]), c.dist_len[di] + kDistExtra[di]);
         }
-        const int li = kLengthIndex[s.value];
-        w.put(c.lit_code[257 + li], c.lit_len[257 + li]);
-        if (kLengthExtra[li]) w.put(s.value - kLengthBase[li], kLengthExtra[li]);
-        const int di = dist_code(s.dist);
-        w.put(c.dist_code[di], c.dist_len[di]);
-        if (kDistExtra[di]) w.put(s.dist - kDistBase[di], kDistExtra[di]);
+        w.flush_unchecked();
     }
-    w.put(c.lit_code[kEndOfBlock], c.lit_len[kEndOfBlock]);
+    w.append(c.lit_code[kEndOfBlock], c.lit_len[kEndOfBlock]);
+    w.flush_unchecked();
 }
 
 // Writes one block (possibly several stored blocks) for `symbols`, which encode raw[0..n).
@@ -413,7 +457,7 @@ void write_block(BitWriter& w, const Symbol* symbols, std::size_t count, const s
             w.align();
             w.put(static_cast<std::uint32_t>(len), 16);
             w.put(static_cast<std::uint32_t>(~len & 0xFFFFu), 16);
-            for (std::size_t i = 0; i < len; ++i) w.put(raw[done + i], 8);
+            w.put_bytes(raw + done, len);
             done += len;
         } while (done < n);
         return;
