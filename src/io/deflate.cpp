@@ -106,49 +106,67 @@ inline void store64le(std::uint8_t* p, std::uint64_t v) {
     std::memcpy(p, &v, 8);
 }
 
-// LSB-first bit packing (section 3.1.1). Bits collect in a 64-bit buffer; after every flush it
-// holds fewer than 8 bits, and a flush stores all eight buffer bytes at once and advances by the
-// whole bytes among them (the bytes past those are zeros and are overwritten later): no branch
-// on the bit count, one store per symbol instead of one per 32 bits behind a test. The bytes are
-// the same as with byte-wise output. Writers of many symbols reserve room once (reserve) and
-// then use append / flush_unchecked; put checks the room itself.
+// LSB-first bit packing (section 3.1.1) into reserved room. Bits collect in a 64-bit buffer;
+// after every flush it holds fewer than 8 bits, and a flush stores all eight buffer bytes at
+// once and advances by the whole bytes among them (the bytes past those are zeros, overwritten
+// later): no branch on the bit count, one store per symbol instead of one per 32 bits behind a
+// test. A value type so that the compiler keeps it in registers: the byte stores could alias
+// the members of an object in memory, which made it reload them after every store.
+struct BitSink {
+    std::uint8_t* at;
+    std::uint64_t buffer;
+    int count;
+    // count <= 56 bits in all between flushes (the buffer holds < 8 after one).
+    void append(std::uint64_t bits, int n) {
+        buffer |= bits << count;
+        count += n;
+    }
+    void flush() {
+        store64le(at, buffer);
+        const int bytes = count >> 3;
+        at += bytes;
+        buffer >>= 8 * bytes;  // < 64: count <= 63
+        count &= 7;
+    }
+};
+
+// The output vector behind BitSinks: grows it, and carries the bits between them. The bytes are
+// the same as with byte-wise output. Writers of many symbols open a sink with room for all of
+// them at once; put opens one for its own few bits.
 class BitWriter {
 public:
     explicit BitWriter(std::vector<std::uint8_t>& out) : out_(out), pos_(out.size()) {}
-    // count <= 56 bits in all between flushes (the buffer holds < 8 after one).
-    void append(std::uint64_t bits, int count) {
-        buffer_ |= bits << count_;
-        count_ += count;
-    }
-    // Needs 8 bytes of room at pos_ (reserve).
-    void flush_unchecked() {
-        store64le(out_.data() + pos_, buffer_);
-        const int bytes = count_ >> 3;
-        pos_ += static_cast<std::size_t>(bytes);
-        buffer_ >>= 8 * bytes;  // < 64: count_ <= 63
-        count_ &= 7;
-    }
-    // Room for `bytes` more bytes of output and the 8-byte store of each flush.
-    void reserve(std::size_t bytes) {
+    // A sink with room for `bytes` bytes and the 8-byte store of each flush; close it before
+    // any other call.
+    BitSink open(std::size_t bytes) {
         if (out_.size() - pos_ < bytes + 8) grow(bytes + 8);
+        return BitSink{out_.data() + pos_, buffer_, count_};
+    }
+    void close(const BitSink& sink) {
+        pos_ = static_cast<std::size_t>(sink.at - out_.data());
+        buffer_ = sink.buffer;
+        count_ = sink.count;
     }
     // count <= 32.
     void put(std::uint32_t bits, int count) {
-        reserve(8);
-        append(bits, count);
-        flush_unchecked();
+        BitSink sink = open(8);
+        sink.append(bits, count);
+        sink.flush();
+        close(sink);
     }
     // Pads to a byte boundary (zeros: the buffer's bits above count_ are zero).
     void align() {
-        count_ = (count_ + 7) & ~7;
-        reserve(8);
-        flush_unchecked();
+        BitSink sink = open(8);
+        sink.count = (sink.count + 7) & ~7;
+        sink.flush();
+        close(sink);
     }
     // Whole bytes on a byte boundary (call after align).
     void put_bytes(const std::uint8_t* data, std::size_t n) {
-        reserve(n);
-        if (n) std::memcpy(out_.data() + pos_, data, n);
-        pos_ += n;
+        BitSink sink = open(n);
+        if (n) std::memcpy(sink.at, data, n);
+        sink.at += n;
+        close(sink);
     }
     // Aligns and gives `out` its final size (call once, at the end).
     void finish() {
@@ -160,9 +178,7 @@ private:
     // By an eighth (at least 64 KiB, at least `need`): resize writes zeros into what it adds, so
     // growing by doubling made up to twice the stream resident; the vector's capacity still
     // grows geometrically, so the reallocations stay amortised.
-    void grow(std::size_t need) {
-        out_.resize(pos_ + std::max({std::size_t{1} << 16, pos_ / 8, need}));
-    }
+    void grow(std::size_t need) { out_.resize(pos_ + std::max({std::size_t{1} << 16, pos_ / 8, need})); }
     std::vector<std::uint8_t>& out_;
     std::size_t pos_;
     std::uint64_t buffer_ = 0;
@@ -404,21 +420,22 @@ constexpr std::size_t kMaxSymbolBytes = 6;
 void write_symbols(BitWriter& w, const Symbol* symbols, std::size_t count, const Codes& c) {
     LengthCodes lengths;
     make_length_codes(c, lengths);
-    w.reserve(count * kMaxSymbolBytes + 8);
+    BitSink sink = w.open((count + 1) * kMaxSymbolBytes);
     for (std::size_t k = 0; k < count; ++k) {
         const Symbol s = symbols[k];
         if (s.dist == 0) {
-            w.append(c.lit_code[s.value], c.lit_len[s.value]);
+            sink.append(c.lit_code[s.value], c.lit_len[s.value]);
         } else {
-            w.append(lengths.bits[s.value], lengths.count[s.value]);
+            sink.append(lengths.bits[s.value], lengths.count[s.value]);
             const int di = dist_code(s.dist);
             const std::uint64_t extra = static_cast<std::uint64_t>(s.dist - kDistBase[di]);
-            w.append(c.dist_code[di] | (extra << c.dist_len[di]), c.dist_len[di] + kDistExtra[di]);
+            sink.append(c.dist_code[di] | (extra << c.dist_len[di]), c.dist_len[di] + kDistExtra[di]);
         }
-        w.flush_unchecked();
+        sink.flush();
     }
-    w.append(c.lit_code[kEndOfBlock], c.lit_len[kEndOfBlock]);
-    w.flush_unchecked();
+    sink.append(c.lit_code[kEndOfBlock], c.lit_len[kEndOfBlock]);
+    sink.flush();
+    w.close(sink);
 }
 
 // Writes one block (possibly several stored blocks) for `symbols`, which encode raw[0..n).
@@ -586,14 +603,22 @@ inline std::uint32_t load32(const std::uint8_t* p) {
 inline std::uint32_t fast_hash(std::uint32_t v) { return (v * 0x9E3779B1u) >> (32 - kFastHashBits); }
 
 // Length of the common prefix of a and b, at most max_len: eight bytes at a time while they
-// agree, then bytewise (endian-neutral).
+// agree; where they first differ, the lowest set bit of the XOR of the little-endian loads
+// names the byte (GCC and Clang), else bytewise. The bytewise tail after an 8-byte mismatch
+// was the matcher's most mispredicted branch.
 inline int common_length(const std::uint8_t* a, const std::uint8_t* b, int start, int max_len) {
     int n = start;
     while (n + 8 <= max_len) {
         std::uint64_t x, y;
         std::memcpy(&x, a + n, 8);
         std::memcpy(&y, b + n, 8);
-        if (x != y) break;
+        if (x != y) {
+#if defined(__GNUC__) && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+            return n + (__builtin_ctzll(x ^ y) >> 3);
+#else
+            break;
+#endif
+        }
         n += 8;
     }
     while (n < max_len && a[n] == b[n]) ++n;
@@ -616,19 +641,27 @@ public:
     }
 
     // The longest match at p with its candidates (len 0 if none has 4 bytes), then enters p.
+    // First, without branches, which candidates agree with p on 4 bytes: at most positions
+    // that is none of them, and one well-predicted test then settles it (testing the
+    // candidates one by one mispredicted about once a position on photos).
     void find(std::size_t p, int& len, std::size_t& dist) {
         len = 0;
         dist = 0;
         if (p + 4 > size_) return;
-        const std::uint32_t v = load32(data_ + p);
+        const std::uint8_t* cur = data_ + p;
+        const std::uint32_t v = load32(cur);
         std::uint32_t* slot = bucket_.data() + 2 * fast_hash(v);
-        const int max_len = static_cast<int>(std::min<std::size_t>(kMaxMatch, size_ - p));
+        const std::size_t rel = p - base_;
         // kEmpty entries give distances past the window, so they need no test of their own.
-        try_candidate(p, v, p - base_ - slot[0], max_len, len, dist);
-        try_candidate(p, v, p - base_ - slot[1], max_len, len, dist);
-        if (row_ != 0 && p >= row_) try_candidate(p, v, row_, max_len, len, dist);
+        const std::size_t d0 = rel - slot[0], d1 = rel - slot[1], d2 = p >= row_ ? row_ : 0;
         slot[1] = slot[0];
-        slot[0] = static_cast<std::uint32_t>(p - base_);
+        slot[0] = static_cast<std::uint32_t>(rel);
+        const bool m0 = agrees4(cur, v, d0), m1 = agrees4(cur, v, d1), m2 = agrees4(cur, v, d2);
+        if (!(m0 | m1 | m2)) return;
+        const int max_len = static_cast<int>(std::min<std::size_t>(kMaxMatch, size_ - p));
+        if (m0) extend(cur, d0, max_len, len, dist);
+        if (m1) extend(cur, d1, max_len, len, dist);
+        if (m2) extend(cur, d2, max_len, len, dist);
     }
 
     // Call between blocks: restarts the table before relative positions could overflow.
@@ -641,13 +674,21 @@ public:
 private:
     static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
 
-    // Takes the match at distance d when it is longer than len (cheap rejection first: it must
-    // agree on the first 4 bytes and at the current best length).
-    void try_candidate(std::size_t p, std::uint32_t v, std::size_t d, int max_len, int& len, std::size_t& dist) const {
-        if (d == 0 || d > static_cast<std::size_t>(kWindow) || d == dist || len >= max_len) return;
-        const std::uint8_t* c = data_ + p - d;
-        if (load32(c) != v || (len != 0 && c[len] != data_[p + len])) return;
-        const int n = common_length(c, data_ + p, 4, max_len);
+    // Whether the candidate d back (1 <= d <= kWindow, else no candidate) agrees with cur on
+    // 4 bytes. An invalid d loads cur itself instead (always readable) and is masked out, so
+    // the compiler can select the address rather than branch.
+    static bool agrees4(const std::uint8_t* cur, std::uint32_t v, std::size_t d) {
+        const bool valid = d - 1 < static_cast<std::size_t>(kWindow);
+        return valid & (load32(cur - (valid ? d : 0)) == v);
+    }
+
+    // Takes the match at distance d (which agrees on 4 bytes) when it is longer than len (cheap
+    // rejection first: it must agree at the current best length).
+    static void extend(const std::uint8_t* cur, std::size_t d, int max_len, int& len, std::size_t& dist) {
+        if (d == dist || len >= max_len) return;
+        const std::uint8_t* c = cur - d;
+        if (len != 0 && c[len] != cur[len]) return;
+        const int n = common_length(c, cur, 4, max_len);
         if (n > len) {
             len = n;
             dist = d;
