@@ -73,29 +73,61 @@ constexpr std::array<std::uint8_t, kMaxMatch + 1> make_length_index() {
 }
 constexpr auto kLengthIndex = make_length_index();
 
-// Distance code by (distance - 1): direct below 256; above, by (distance - 1) >> 7, which works
-// because every base from 257 on is 1 + a multiple of 128.
-constexpr std::array<std::uint8_t, 512> make_dist_index() {
-    std::array<std::uint8_t, 512> t{};
-    for (int i = 0; i < 512; ++i) {
-        const int d = (i < 256 ? i : (i - 256) << 7) + 1;
+// A literal (code = the byte, dist = 0) or a match (code = 256 + length, dist = distance): the
+// code indexes the writer's table of literal and length codes directly (SymbolCodes).
+struct Symbol {
+    std::uint16_t code;
+    std::uint16_t dist;
+};
+
+// Distance 1..32768 -> distance code 0..29 and 0 -> kNoDistance (a literal's empty distance
+// part): direct up to 256; above, by 257 + (distance - 1) >> 7, which works because every base
+// from 257 on is 1 + a multiple of 128.
+constexpr int kNoDistance = kNumDist;
+constexpr std::array<std::uint8_t, 514> make_dist_slot() {
+    std::array<std::uint8_t, 514> t{};
+    t[0] = kNoDistance;
+    for (int i = 1; i < 514; ++i) {
+        const int d = i <= 256 ? i : ((i - 257) << 7) + 1;
         int code = 0;
         while (code + 1 < kNumDist && kDistBase[code + 1] <= d) ++code;
         t[i] = static_cast<std::uint8_t>(code);
     }
     return t;
 }
-constexpr auto kDistIndex = make_dist_index();
+constexpr auto kDistSlot = make_dist_slot();
 
-inline int dist_code(int dist) {
-    const int d = dist - 1;
-    return d < 256 ? kDistIndex[d] : kDistIndex[256 + (d >> 7)];
+// The index is selected by a mask (all ones above 256), not a branch: the writer calls this for
+// literals and matches alike, and a branch here mispredicted on photos.
+inline int dist_slot(int dist) {
+    const int big = (256 - dist) >> 31;
+    return kDistSlot[(dist & ~big) | ((257 + ((dist - 1) >> 7)) & big)];
 }
 
-// A literal (dist == 0, value = byte) or a match (value = length, dist = distance).
-struct Symbol {
-    std::uint16_t value;
-    std::uint16_t dist;
+// The symbols of the block being built and their frequencies, counted as the matcher emits
+// them: counting them in a pass of their own mispredicted on every literal/match alternation.
+// The buffer is not zeroed: every symbol is written before it is read.
+struct SymbolBlock {
+    std::unique_ptr<Symbol[]> symbols;
+    std::size_t count = 0;
+    std::array<std::uint32_t, kNumLitLen> lit_freq{};
+    std::array<std::uint32_t, kNumDist> dist_freq{};
+
+    explicit SymbolBlock(std::size_t capacity) : symbols(new Symbol[capacity]) {}
+    void literal(std::uint8_t byte) {
+        symbols[count++] = Symbol{byte, 0};
+        ++lit_freq[byte];
+    }
+    void match(int len, int dist) {
+        symbols[count++] = Symbol{static_cast<std::uint16_t>(256 + len), static_cast<std::uint16_t>(dist)};
+        ++lit_freq[257 + kLengthIndex[len]];
+        ++dist_freq[dist_slot(dist)];
+    }
+    void clear() {
+        count = 0;
+        lit_freq.fill(0);
+        dist_freq.fill(0);
+    }
 };
 
 // Eight bytes stored little-endian on every host (one store where the host is little-endian).
@@ -398,39 +430,52 @@ void plan_dynamic(const std::uint32_t* lit_freq, const std::uint32_t* dist_freq,
     plan.bits = bits + data_bits(lit_freq, dist_freq, plan.codes);
 }
 
-// A length's code and extra bits as one bit string (code first, as section 3.2.5 orders them),
-// for lengths 0..kMaxMatch (0..2 unused): one table look-up per match instead of three.
-struct LengthCodes {
-    std::array<std::uint32_t, kMaxMatch + 1> bits{};
-    std::array<std::uint8_t, kMaxMatch + 1> count{};
+// Every symbol's code as one bit string (section 3.2.5: a length's code, then its extra bits),
+// by Symbol::code: [0, 256) the literals, 256 + len the lengths 3..258; and each distance code
+// with its extra bits' base, kNoDistance writing nothing. One table look-up per part.
+struct SymbolCodes {
+    std::array<std::uint32_t, 256 + kMaxMatch + 1> bits{};
+    std::array<std::uint8_t, 256 + kMaxMatch + 1> count{};
+    std::array<std::uint32_t, kNumDist + 1> dist_bits{};
+    std::array<std::uint8_t, kNumDist + 1> dist_code_len{};
+    std::array<std::uint8_t, kNumDist + 1> dist_count{};
+    std::array<std::uint16_t, kNumDist + 1> dist_base{};
 };
 
-void make_length_codes(const Codes& c, LengthCodes& t) {
+void make_symbol_codes(const Codes& c, SymbolCodes& t) {
+    for (int b = 0; b < 256; ++b) {
+        t.bits[b] = c.lit_code[b];
+        t.count[b] = c.lit_len[b];
+    }
     for (int len = kMinMatch; len <= kMaxMatch; ++len) {
         const int li = kLengthIndex[len];
         const int code_len = c.lit_len[257 + li];
-        t.bits[len] = c.lit_code[257 + li] | (static_cast<std::uint32_t>(len - kLengthBase[li]) << code_len);
-        t.count[len] = static_cast<std::uint8_t>(code_len + kLengthExtra[li]);
+        t.bits[256 + len] = c.lit_code[257 + li] | (static_cast<std::uint32_t>(len - kLengthBase[li]) << code_len);
+        t.count[256 + len] = static_cast<std::uint8_t>(code_len + kLengthExtra[li]);
+    }
+    for (int d = 0; d < kNumDist; ++d) {
+        t.dist_bits[d] = c.dist_code[d];
+        t.dist_code_len[d] = c.dist_len[d];
+        t.dist_count[d] = static_cast<std::uint8_t>(c.dist_len[d] + kDistExtra[d]);
+        t.dist_base[d] = kDistBase[d];
     }
 }
 
 // At most 15 + 5 bits of length and 15 + 13 of distance: 48 bits a symbol, so one flush each.
 constexpr std::size_t kMaxSymbolBytes = 6;
 
+// Without a branch on literal or match (it mispredicted on photos about every third symbol): a
+// literal's distance part is kNoDistance's zero bits.
 void write_symbols(BitWriter& w, const Symbol* symbols, std::size_t count, const Codes& c) {
-    LengthCodes lengths;
-    make_length_codes(c, lengths);
+    SymbolCodes t;
+    make_symbol_codes(c, t);
     BitSink sink = w.open((count + 1) * kMaxSymbolBytes);
     for (std::size_t k = 0; k < count; ++k) {
         const Symbol s = symbols[k];
-        if (s.dist == 0) {
-            sink.append(c.lit_code[s.value], c.lit_len[s.value]);
-        } else {
-            sink.append(lengths.bits[s.value], lengths.count[s.value]);
-            const int di = dist_code(s.dist);
-            const std::uint64_t extra = static_cast<std::uint64_t>(s.dist - kDistBase[di]);
-            sink.append(c.dist_code[di] | (extra << c.dist_len[di]), c.dist_len[di] + kDistExtra[di]);
-        }
+        sink.append(t.bits[s.code], t.count[s.code]);
+        const int di = dist_slot(s.dist);
+        const std::uint64_t extra = static_cast<std::uint64_t>(s.dist - t.dist_base[di]);
+        sink.append(t.dist_bits[di] | (extra << t.dist_code_len[di]), t.dist_count[di]);
         sink.flush();
     }
     sink.append(c.lit_code[kEndOfBlock], c.lit_len[kEndOfBlock]);
@@ -439,19 +484,12 @@ void write_symbols(BitWriter& w, const Symbol* symbols, std::size_t count, const
 }
 
 // Writes one block (possibly several stored blocks) for `symbols`, which encode raw[0..n).
-void write_block(BitWriter& w, const Symbol* symbols, std::size_t count, const std::uint8_t* raw, std::size_t n,
-                 bool final, const Codes& fixed, bool try_dynamic) {
-    std::array<std::uint32_t, kNumLitLen> lit_freq{};
-    std::array<std::uint32_t, kNumDist> dist_freq{};
-    for (std::size_t k = 0; k < count; ++k) {
-        const Symbol s = symbols[k];
-        if (s.dist == 0) {
-            ++lit_freq[s.value];
-        } else {
-            ++lit_freq[257 + kLengthIndex[s.value]];
-            ++dist_freq[dist_code(s.dist)];
-        }
-    }
+void write_block(BitWriter& w, SymbolBlock& block, const std::uint8_t* raw, std::size_t n, bool final,
+                 const Codes& fixed, bool try_dynamic) {
+    const Symbol* symbols = block.symbols.get();
+    const std::size_t count = block.count;
+    std::array<std::uint32_t, kNumLitLen>& lit_freq = block.lit_freq;
+    const std::array<std::uint32_t, kNumDist>& dist_freq = block.dist_freq;
     lit_freq[kEndOfBlock] = 1;
 
     const std::uint64_t fixed_bits = 3 + data_bits(lit_freq.data(), dist_freq.data(), fixed);
@@ -678,8 +716,9 @@ private:
     // 4 bytes. An invalid d loads cur itself instead (always readable) and is masked out, so
     // the compiler can select the address rather than branch.
     static bool agrees4(const std::uint8_t* cur, std::uint32_t v, std::size_t d) {
-        const bool valid = d - 1 < static_cast<std::size_t>(kWindow);
-        return valid & (load32(cur - (valid ? d : 0)) == v);
+        const std::size_t valid = d - 1 < static_cast<std::size_t>(kWindow) ? 1 : 0;
+        const std::size_t back = d & (0 - valid);  // arithmetic, so no branch
+        return (valid & static_cast<std::size_t>(load32(cur - back) == v)) != 0;
     }
 
     // Takes the match at distance d (which agrees on 4 bytes) when it is longer than len (cheap
@@ -703,9 +742,9 @@ private:
 };
 
 void compress_fast(const std::uint8_t* data, std::size_t size, bool last, BitWriter& w, const Codes& fixed,
-                   bool dynamic, std::size_t row_distance, Symbol* symbols) {
+                   bool dynamic, std::size_t row_distance, SymbolBlock& block) {
     FastMatcher matcher(data, size, row_distance);
-    std::size_t count = 0, block_start = 0, i = 0;
+    std::size_t block_start = 0, i = 0;
     while (i < size) {
         int len = 0;
         std::size_t dist = 0;
@@ -717,42 +756,41 @@ void compress_fast(const std::uint8_t* data, std::size_t size, bool last, BitWri
             matcher.find(i + 1, next_len, next_dist);
             entered = i + 2;
             if (next_len > len) {
-                symbols[count++] = Symbol{data[i], 0};
+                block.literal(data[i]);
                 ++i;
                 len = next_len;
                 dist = next_dist;
             }
         }
         if (len > 0) {
-            symbols[count++] = Symbol{static_cast<std::uint16_t>(len), static_cast<std::uint16_t>(dist)};
+            block.match(len, static_cast<int>(dist));
             const std::size_t end = i + static_cast<std::size_t>(len);
             const std::size_t head_end = std::min(end, i + 1 + kFastInsert);
             for (std::size_t p = entered; p < head_end; ++p) matcher.insert(p);
             for (std::size_t p = std::max(head_end, end - kFastInsert); p < end; ++p) matcher.insert(p);
             i = end;
         } else {
-            symbols[count++] = Symbol{data[i], 0};
+            block.literal(data[i]);
             ++i;
         }
         // Room for the two symbols one step can add.
-        if (count + 2 > kBlockSymbols) {
-            write_block(w, symbols, count, data + block_start, i - block_start, false, fixed, dynamic);
-            count = 0;
+        if (block.count + 2 > kBlockSymbols) {
+            write_block(w, block, data + block_start, i - block_start, false, fixed, dynamic);
+            block.clear();
             block_start = i;
             // A block covers at most kBlockSymbols * kMaxMatch bytes, so positions checked here
             // stay far below 2^32 - base.
             matcher.rebase(i);
         }
     }
-    write_block(w, symbols, count, data + block_start, size - block_start, last, fixed, dynamic);
+    write_block(w, block, data + block_start, size - block_start, last, fixed, dynamic);
 }
 
 // Levels 2..9: hash chains with lazy matching (the header of this file). Writes every block, the
 // last one with BFINAL when `last`.
 void compress_chained(const std::uint8_t* data, std::size_t size, bool last, BitWriter& w, const Codes& fixed,
-                      const DeflateOptions& options, Symbol* symbols) {
+                      const DeflateOptions& options, SymbolBlock& block) {
     MatchFinder finder(data, size, options);
-    std::size_t count = 0;
     const int lazy = std::clamp(options.lazy_length, 0, kMaxMatch);
 
     std::size_t block_start = 0;
@@ -762,7 +800,7 @@ void compress_chained(const std::uint8_t* data, std::size_t size, bool last, Bit
     // Emits a match at `at` and inserts the positions it covers from `first_new` on (the ones
     // before were inserted when they were searched).
     auto emit_match = [&](std::size_t at, std::size_t first_new, int len, int dist) {
-        symbols[count++] = Symbol{static_cast<std::uint16_t>(len), static_cast<std::uint16_t>(dist)};
+        block.match(len, static_cast<int>(dist));
         for (std::size_t p = first_new; p < at + static_cast<std::size_t>(len); ++p) finder.insert(p);
     };
     while (i < size) {
@@ -771,7 +809,7 @@ void compress_chained(const std::uint8_t* data, std::size_t size, bool last, Bit
         finder.insert(i);
         if (deferred) {
             if (len > prev_len) {
-                symbols[count++] = Symbol{data[i - 1], 0};
+                block.literal(data[i - 1]);
                 prev_len = len;
                 prev_dist = dist;
                 ++i;
@@ -791,22 +829,21 @@ void compress_chained(const std::uint8_t* data, std::size_t size, bool last, Bit
                 ++i;
             }
         } else {
-            symbols[count++] = Symbol{data[i], 0};
+            block.literal(data[i]);
             ++i;
         }
-        if (count >= kBlockSymbols) {
+        if (block.count >= kBlockSymbols) {
             // The symbols so far stand for data[block_start, covered): a deferred match starts
             // at i - 1 and goes into the next block.
             const std::size_t covered = deferred ? i - 1 : i;
-            write_block(w, symbols, count, data + block_start, covered - block_start, false, fixed,
-                        options.dynamic_huffman);
-            count = 0;
+            write_block(w, block, data + block_start, covered - block_start, false, fixed, options.dynamic_huffman);
+            block.clear();
             block_start = covered;
         }
     }
     // No match can still be deferred here: one is deferred only with at least two bytes to go,
     // and a match found at the next position covers at least three.
-    write_block(w, symbols, count, data + block_start, size - block_start, last, fixed, options.dynamic_huffman);
+    write_block(w, block, data + block_start, size - block_start, last, fixed, options.dynamic_huffman);
 }
 
 }  // namespace
@@ -816,14 +853,13 @@ void deflate_piece(const std::uint8_t* data, std::size_t size, bool last, std::v
     const Codes fixed = fixed_codes();
     BitWriter w(out);
     // A fixed buffer with a count: push_back's capacity check is measurable in this loop. Not
-    // zeroed (every symbol is written before it is read): a piece is only 256 KiB in the PNG
-    // encoder's bands, so zeroing 128 KiB each time would show.
-    std::unique_ptr<Symbol[]> symbol_buffer(new Symbol[kBlockSymbols + 2]);
-    Symbol* const symbols = symbol_buffer.get();
+    // zeroed: a piece is only 256 KiB in the PNG encoder's bands, so zeroing 128 KiB each time
+    // would show.
+    SymbolBlock block(kBlockSymbols + 2);
     if (options.fast)
-        compress_fast(data, size, last, w, fixed, options.dynamic_huffman, options.row_distance, symbols);
+        compress_fast(data, size, last, w, fixed, options.dynamic_huffman, options.row_distance, block);
     else
-        compress_chained(data, size, last, w, fixed, options, symbols);
+        compress_chained(data, size, last, w, fixed, options, block);
     if (!last) {
         // The sync flush: an empty stored block (BFINAL 0, BTYPE 00, then LEN 0 and NLEN
         // 0xFFFF on a byte boundary, RFC 1951 section 3.2.4) ends the piece on a byte boundary.
