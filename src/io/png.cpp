@@ -65,8 +65,13 @@ inline int paeth(int a, int b, int c) {
     return (pa <= pb && pa <= pc) ? a : b_or_c;
 }
 
-// |v| of a filtered byte read as signed: the heuristic's score.
-inline std::uint32_t score(std::uint8_t v) { return v < 128 ? v : 256u - v; }
+// |v| of a filtered byte read as signed: the heuristic's score. By a sign mask, not a branch
+// (the compiler's branch here mispredicted on photos).
+inline std::uint32_t score(std::uint8_t v) {
+    const std::int32_t x = static_cast<std::int8_t>(v);
+    const std::int32_t sign = x >> 31;
+    return static_cast<std::uint32_t>((x ^ sign) - sign);
+}
 
 // The heuristic's score of all five filters of one row in a single pass (section 9.2): cost[t]
 // is the sum of |byte| of the row filtered with type t. Only the winner is then written
@@ -100,23 +105,104 @@ void filter_costs(const std::uint8_t* row, const std::uint8_t* up, std::size_t n
     cost[4] = c4;
 }
 
-// The same scores from every `step`-th pixel only (step > 1): the fast level's cheap choice.
-void sampled_filter_costs(const std::uint8_t* row, const std::uint8_t* up, std::size_t n, std::size_t bpp,
-                          std::size_t step, std::uint64_t cost[5]) {
-    std::uint64_t c[5] = {0, 0, 0, 0, 0};
-    for (std::size_t at = 0; at < n; at += step * bpp) {
-        const std::size_t end = std::min(n, at + bpp);
-        for (std::size_t i = at; i < end; ++i) {
-            const int x = row[i], b = up[i];
-            const int a = at ? row[i - bpp] : 0, cc = at ? up[i - bpp] : 0;
-            c[0] += score(static_cast<std::uint8_t>(x));
-            c[1] += score(static_cast<std::uint8_t>(x - a));
-            c[2] += score(static_cast<std::uint8_t>(x - b));
-            c[3] += score(static_cast<std::uint8_t>(x - ((a + b) >> 1)));
-            c[4] += score(static_cast<std::uint8_t>(x - paeth(a, b, cc)));
+// Paeth's prediction (section 9.4) in 16-bit arithmetic, which the compiler vectorises eight
+// bytes to a register (paeth's int form: four; 5 against 14 instructions a byte): with
+// p = b - c and q = a - c, the three distances are |p|, |q| and |p + q|, all within int16.
+inline std::uint8_t paeth_residual(std::uint8_t x, std::uint8_t a8, std::uint8_t b8, std::uint8_t c8) {
+    const std::int16_t a = a8, b = b8, c = c8;
+    const std::int16_t p = static_cast<std::int16_t>(b - c), q = static_cast<std::int16_t>(a - c);
+    const std::int16_t r = static_cast<std::int16_t>(p + q);
+    const std::int16_t pa = static_cast<std::int16_t>(p < 0 ? -p : p);
+    const std::int16_t pb = static_cast<std::int16_t>(q < 0 ? -q : q);
+    const std::int16_t pc = static_cast<std::int16_t>(r < 0 ? -r : r);
+    const std::int16_t b_or_c = pb <= pc ? b : c;
+    const std::int16_t predicted = (pa <= pb && pa <= pc) ? a : b_or_c;
+    return static_cast<std::uint8_t>(x - predicted);
+}
+
+// floor((a + b) / 2) without leaving 8 bits (the common bits, plus half the differing ones), so
+// that the compiler vectorises the Average filter sixteen bytes to a register.
+inline std::uint8_t floor_mean(std::uint8_t a, std::uint8_t b) {
+    return static_cast<std::uint8_t>((a & b) + ((a ^ b) >> 1));
+}
+
+// |v| of a filtered byte read as signed, as min(v, -v) in 8 bits (for v = 128 both are 128):
+// the form the compiler vectorises in the sampled scores below.
+inline std::uint8_t score8(std::uint8_t v) {
+    const std::uint8_t negated = static_cast<std::uint8_t>(0u - v);
+    return v < negated ? v : negated;
+}
+
+// Bytes of the sampled pixels gathered with their neighbours a (left), b (up), c (up-left),
+// scored a chunk at a time in a loop without gaps, which the compiler vectorises: scoring the
+// strided pixels in place cost 9 instructions per byte of the image at step 8.
+struct SampleChunk {
+    static constexpr std::size_t kSize = 256;
+    std::uint8_t x[kSize], a[kSize], b[kSize], c[kSize];
+
+    // Adds the five sums of the first m samples to cost. Each sum is < 256 * 128: 32 bits hold it.
+    void score_into(std::size_t m, std::uint64_t cost[5]) const {
+        std::uint32_t c0 = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0;
+        for (std::size_t k = 0; k < m; ++k) {
+            c0 += score8(x[k]);
+            c1 += score8(static_cast<std::uint8_t>(x[k] - a[k]));
+            c2 += score8(static_cast<std::uint8_t>(x[k] - b[k]));
+            c3 += score8(static_cast<std::uint8_t>(x[k] - floor_mean(a[k], b[k])));
+            c4 += score8(paeth_residual(x[k], a[k], b[k], c[k]));
+        }
+        cost[0] += c0;
+        cost[1] += c1;
+        cost[2] += c2;
+        cost[3] += c3;
+        cost[4] += c4;
+    }
+};
+
+// The row's pixels every `stride` bytes (a multiple of Bpp), gathered into a chunk and scored
+// into cost. n is a multiple of Bpp (whole pixels), a compile-time constant for every pixel
+// size so that the gather is unrolled (with a run-time count the compiler called memcpy for
+// each pixel's few bytes); the count m is a local, which the byte stores cannot alias.
+template <std::size_t Bpp>
+void score_samples(const std::uint8_t* row, const std::uint8_t* up, std::size_t n, std::size_t stride,
+                   std::uint64_t cost[5]) {
+    SampleChunk chunk;
+    std::size_t m = 0;
+    // The first pixel has no left neighbour: a = c = 0.
+    for (std::size_t i = 0; i < Bpp; ++i, ++m) {
+        chunk.x[m] = row[i];
+        chunk.a[m] = 0;
+        chunk.b[m] = up[i];
+        chunk.c[m] = 0;
+    }
+    for (std::size_t at = stride; at < n; at += stride) {
+        if (m + Bpp > SampleChunk::kSize) {
+            chunk.score_into(m, cost);
+            m = 0;
+        }
+        for (std::size_t i = at; i < at + Bpp; ++i, ++m) {
+            chunk.x[m] = row[i];
+            chunk.a[m] = row[i - Bpp];
+            chunk.b[m] = up[i];
+            chunk.c[m] = up[i - Bpp];
         }
     }
-    for (int t = 0; t < 5; ++t) cost[t] = c[t];
+    chunk.score_into(m, cost);
+}
+
+// The scores of filter_costs from every `step`-th pixel only (step > 1): the fast level's cheap
+// choice. The sums are the same as scoring each sampled pixel in turn.
+void sampled_filter_costs(const std::uint8_t* row, const std::uint8_t* up, std::size_t n, std::size_t bpp,
+                          std::size_t step, std::uint64_t cost[5]) {
+    for (int t = 0; t < 5; ++t) cost[t] = 0;
+    const std::size_t stride = step * bpp;
+    switch (bpp) {  // 1..4 bytes at 8 bits, 2, 4, 6, 8 at 16
+    case 1: score_samples<1>(row, up, n, stride, cost); break;
+    case 2: score_samples<2>(row, up, n, stride, cost); break;
+    case 3: score_samples<3>(row, up, n, stride, cost); break;
+    case 4: score_samples<4>(row, up, n, stride, cost); break;
+    case 6: score_samples<6>(row, up, n, stride, cost); break;
+    default: score_samples<8>(row, up, n, stride, cost); break;
+    }
 }
 
 // Row filtered with `type` into dst[0 .. n).
@@ -136,13 +222,11 @@ void filter_row(int type, const std::uint8_t* row, const std::uint8_t* up, std::
         return;
     case 3:
         for (std::size_t i = 0; i < head; ++i) dst[i] = static_cast<std::uint8_t>(row[i] - (up[i] >> 1));
-        for (std::size_t i = head; i < n; ++i)
-            dst[i] = static_cast<std::uint8_t>(row[i] - ((row[i - bpp] + up[i]) >> 1));
+        for (std::size_t i = head; i < n; ++i) dst[i] = static_cast<std::uint8_t>(row[i] - floor_mean(row[i - bpp], up[i]));
         return;
     default:
         for (std::size_t i = 0; i < head; ++i) dst[i] = static_cast<std::uint8_t>(row[i] - up[i]);
-        for (std::size_t i = head; i < n; ++i)
-            dst[i] = static_cast<std::uint8_t>(row[i] - paeth(row[i - bpp], up[i], up[i - bpp]));
+        for (std::size_t i = head; i < n; ++i) dst[i] = paeth_residual(row[i], row[i - bpp], up[i], up[i - bpp]);
         return;
     }
 }
