@@ -5,6 +5,7 @@
 
 #include "io/io_internal.hpp"
 
+#include <algorithm>
 #include <array>
 
 namespace ccm::detail {
@@ -52,37 +53,54 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t size, std::uint32_t cr
     return c ^ 0xFFFFFFFFu;
 }
 
+namespace {
+
+// Adler-32's sums over J chunks of 16 bytes x[j][k] from a, b (RFC 1950 section 8.2): each byte
+// adds to a once and to b once for every byte from it to the end, so with N = 16 J
+//   a' = a + sum x,   b' = b + N a + sum_k sum_j (16 (J - j) - k) x[j][k].
+// Per lane k, sum[k] = sum_j x[j][k] and prefix[k] = sum_j (J - j) x[j][k], the latter by
+// adding sum[k] after each chunk; the lanes have no dependence on one another, so the loop
+// vectorises (5.5 instructions a byte before, about 1 after). For J <= 347 (5552 bytes)
+// prefix[k] < 255 * 347 * 348 / 2 fits 32 bits; the end sums are taken in 64 bits.
+void adler_chunks(const std::uint8_t* data, std::size_t chunks, std::uint32_t& a, std::uint32_t& b) {
+    std::uint32_t sum[16] = {}, prefix[16] = {};
+    for (std::size_t j = 0; j < chunks; ++j, data += 16) {
+        for (int k = 0; k < 16; ++k) {
+            sum[k] += data[k];
+            prefix[k] += sum[k];
+        }
+    }
+    std::uint64_t total = 0, weighted = 0, prefixes = 0;
+    for (int k = 0; k < 16; ++k) {
+        total += sum[k];
+        weighted += static_cast<std::uint64_t>(k) * sum[k];
+        prefixes += prefix[k];
+    }
+    constexpr std::uint64_t kMod = 65521;
+    const std::uint64_t n = 16 * static_cast<std::uint64_t>(chunks);
+    // 16 prefix[k] >= 16 sum[k] > k sum[k]: the difference is never negative.
+    b = static_cast<std::uint32_t>((b + n * a + 16 * prefixes - weighted) % kMod);
+    a = static_cast<std::uint32_t>((a + total) % kMod);
+}
+
+}  // namespace
+
 std::uint32_t adler32(const std::uint8_t* data, std::size_t size, std::uint32_t adler) noexcept {
     constexpr std::uint32_t kMod = 65521;
-    // 5552 is the largest n with 255 n (n + 1) / 2 + (n + 1) (kMod - 1) < 2^32 (RFC 1950's zlib
-    // note), so the sums are reduced once per block instead of once per byte.
-    constexpr std::size_t kBlock = 5552;
+    // Blocks of at most 5552 bytes, so that adler_chunks' lanes stay within 32 bits.
+    constexpr std::size_t kBlockChunks = 5552 / 16;
     std::uint32_t a = adler & 0xFFFFu, b = adler >> 16;
-    while (size > 0) {
-        const std::size_t n = size < kBlock ? size : kBlock;
-        std::size_t i = 0;
-        // 16 bytes at a time: b gains 16 a plus the bytes weighted 16, 15, ..., 1; a gains
-        // their sum. The two sums have no dependence from byte to byte, so they vectorise;
-        // a and b equal the byte loop's values at every 16th byte, so the bound above holds.
-        for (; i + 16 <= n; i += 16) {
-            std::uint32_t sum = 0, weighted = 0;
-            for (std::size_t k = 0; k < 16; ++k) {
-                sum += data[i + k];
-                weighted += static_cast<std::uint32_t>(16 - k) * data[i + k];
-            }
-            b += 16 * a + weighted;
-            a += sum;
-        }
-        for (; i < n; ++i) {
-            a += data[i];
-            b += a;
-        }
-        a %= kMod;
-        b %= kMod;
-        data += n;
-        size -= n;
+    while (size >= 16) {
+        const std::size_t chunks = std::min(size / 16, kBlockChunks);
+        adler_chunks(data, chunks, a, b);
+        data += 16 * chunks;
+        size -= 16 * chunks;
     }
-    return (b << 16) | a;
+    for (std::size_t i = 0; i < size; ++i) {
+        a += data[i];
+        b += a;
+    }
+    return ((b % kMod) << 16) | (a % kMod);
 }
 
 std::uint32_t adler32_combine(std::uint32_t adler_a, std::uint32_t adler_b, std::uint64_t size_b) noexcept {
