@@ -73,20 +73,10 @@ constexpr std::array<std::uint8_t, kMaxMatch + 1> make_length_index() {
 }
 constexpr auto kLengthIndex = make_length_index();
 
-// A literal (code = the byte, dist = 0) or a match (code = 256 + length, dist = distance): the
-// code indexes the writer's table of literal and length codes directly (SymbolCodes).
-struct Symbol {
-    std::uint16_t code;
-    std::uint16_t dist;
-};
-
-// Distance 1..32768 -> distance code 0..29 and 0 -> kNoDistance (a literal's empty distance
-// part): direct up to 256; above, by 257 + (distance - 1) >> 7, which works because every base
-// from 257 on is 1 + a multiple of 128.
-constexpr int kNoDistance = kNumDist;
+// Distance 1..32768 -> distance code 0..29: direct up to 256; above, by 257 + (distance - 1)
+// >> 7, which works because every base from 257 on is 1 + a multiple of 128.
 constexpr std::array<std::uint8_t, 514> make_dist_slot() {
     std::array<std::uint8_t, 514> t{};
-    t[0] = kNoDistance;
     for (int i = 1; i < 514; ++i) {
         const int d = i <= 256 ? i : ((i - 257) << 7) + 1;
         int code = 0;
@@ -97,12 +87,20 @@ constexpr std::array<std::uint8_t, 514> make_dist_slot() {
 }
 constexpr auto kDistSlot = make_dist_slot();
 
-// The index is selected by a mask (all ones above 256), not a branch: the writer calls this for
-// literals and matches alike, and a branch here mispredicted on photos.
+// The index is selected by a mask (all ones above 256), not a branch (it mispredicted on photos).
 inline int dist_slot(int dist) {
     const int big = (256 - dist) >> 31;
     return kDistSlot[(dist & ~big) | ((257 + ((dist - 1) >> 7)) & big)];
 }
+
+// A literal or a match, packed for the writer (write_symbols) so that it needs no branch and no
+// distance look-up: bits 0..9 index its table of literal and length codes (the byte, or 256 +
+// length), bits 10..14 are the distance code (kNoDistance, which writes nothing, for a
+// literal), bits 15..27 the distance's extra-bits value (< 2^13).
+using Symbol = std::uint32_t;
+constexpr int kNoDistance = kNumDist;
+constexpr int kSlotShift = 10;
+constexpr int kExtraShift = 15;
 
 // The symbols of the block being built and their frequencies, counted as the matcher emits
 // them: counting them in a pass of their own mispredicted on every literal/match alternation.
@@ -115,13 +113,15 @@ struct SymbolBlock {
 
     explicit SymbolBlock(std::size_t capacity) : symbols(new Symbol[capacity]) {}
     void literal(std::uint8_t byte) {
-        symbols[count++] = Symbol{byte, 0};
+        symbols[count++] = Symbol{byte} | (Symbol{kNoDistance} << kSlotShift);
         ++lit_freq[byte];
     }
     void match(int len, int dist) {
-        symbols[count++] = Symbol{static_cast<std::uint16_t>(256 + len), static_cast<std::uint16_t>(dist)};
+        const int slot = dist_slot(dist);
+        symbols[count++] = static_cast<Symbol>(256 + len) | (static_cast<Symbol>(slot) << kSlotShift) |
+                           (static_cast<Symbol>(dist - kDistBase[slot]) << kExtraShift);
         ++lit_freq[257 + kLengthIndex[len]];
-        ++dist_freq[dist_slot(dist)];
+        ++dist_freq[slot];
     }
     void clear() {
         count = 0;
@@ -431,15 +431,14 @@ void plan_dynamic(const std::uint32_t* lit_freq, const std::uint32_t* dist_freq,
 }
 
 // Every symbol's code as one bit string (section 3.2.5: a length's code, then its extra bits),
-// by Symbol::code: [0, 256) the literals, 256 + len the lengths 3..258; and each distance code
-// with its extra bits' base, kNoDistance writing nothing. One table look-up per part.
+// by a Symbol's low bits: [0, 256) the literals, 256 + len the lengths 3..258; and each
+// distance code, kNoDistance writing nothing. One table look-up per part.
 struct SymbolCodes {
     std::array<std::uint32_t, 256 + kMaxMatch + 1> bits{};
     std::array<std::uint8_t, 256 + kMaxMatch + 1> count{};
     std::array<std::uint32_t, kNumDist + 1> dist_bits{};
     std::array<std::uint8_t, kNumDist + 1> dist_code_len{};
     std::array<std::uint8_t, kNumDist + 1> dist_count{};
-    std::array<std::uint16_t, kNumDist + 1> dist_base{};
 };
 
 void make_symbol_codes(const Codes& c, SymbolCodes& t) {
@@ -457,7 +456,6 @@ void make_symbol_codes(const Codes& c, SymbolCodes& t) {
         t.dist_bits[d] = c.dist_code[d];
         t.dist_code_len[d] = c.dist_len[d];
         t.dist_count[d] = static_cast<std::uint8_t>(c.dist_len[d] + kDistExtra[d]);
-        t.dist_base[d] = kDistBase[d];
     }
 }
 
@@ -472,10 +470,10 @@ void write_symbols(BitWriter& w, const Symbol* symbols, std::size_t count, const
     BitSink sink = w.open((count + 1) * kMaxSymbolBytes);
     for (std::size_t k = 0; k < count; ++k) {
         const Symbol s = symbols[k];
-        sink.append(t.bits[s.code], t.count[s.code]);
-        const int di = dist_slot(s.dist);
-        const std::uint64_t extra = static_cast<std::uint64_t>(s.dist - t.dist_base[di]);
-        sink.append(t.dist_bits[di] | (extra << t.dist_code_len[di]), t.dist_count[di]);
+        const std::size_t code = s & 1023u, slot = (s >> kSlotShift) & 31u;
+        const std::uint64_t extra = s >> kExtraShift;
+        sink.append(t.bits[code], t.count[code]);
+        sink.append(t.dist_bits[slot] | (extra << t.dist_code_len[slot]), t.dist_count[slot]);
         sink.flush();
     }
     sink.append(c.lit_code[kEndOfBlock], c.lit_len[kEndOfBlock]);
@@ -679,9 +677,11 @@ public:
     }
 
     // The longest match at p with its candidates (len 0 if none has 4 bytes), then enters p.
-    // First, without branches, which candidates agree with p on 4 bytes: at most positions
-    // that is none of them, and one well-predicted test then settles it (testing the
-    // candidates one by one mispredicted about once a position on photos).
+    // First, without branches, which candidates agree with p on 4 bytes, each loaded from at
+    // most p bytes back so that the load is always inside the data whatever the distance: at
+    // most positions that is none of them, and one well-predicted test settles it (testing the
+    // candidates one by one mispredicted about once a position on photos). Only candidates that
+    // agree are then checked against the window (a clamped one that agrees by chance fails it).
     void find(std::size_t p, int& len, std::size_t& dist) {
         len = 0;
         dist = 0;
@@ -690,16 +690,18 @@ public:
         const std::uint32_t v = load32(cur);
         std::uint32_t* slot = bucket_.data() + 2 * fast_hash(v);
         const std::size_t rel = p - base_;
-        // kEmpty entries give distances past the window, so they need no test of their own.
-        const std::size_t d0 = rel - slot[0], d1 = rel - slot[1], d2 = p >= row_ ? row_ : 0;
+        // kEmpty entries give distances past the window.
+        const std::size_t d0 = rel - slot[0], d1 = rel - slot[1];
         slot[1] = slot[0];
         slot[0] = static_cast<std::uint32_t>(rel);
-        const bool m0 = agrees4(cur, v, d0), m1 = agrees4(cur, v, d1), m2 = agrees4(cur, v, d2);
-        if (!(m0 | m1 | m2)) return;
+        const bool agree0 = load32(cur - std::min(d0, p)) == v;
+        const bool agree1 = load32(cur - std::min(d1, p)) == v;
+        const bool agree2 = load32(cur - std::min(row_, p)) == v;
+        if (!(agree0 | agree1 | agree2)) return;
         const int max_len = static_cast<int>(std::min<std::size_t>(kMaxMatch, size_ - p));
-        if (m0) extend(cur, d0, max_len, len, dist);
-        if (m1) extend(cur, d1, max_len, len, dist);
-        if (m2) extend(cur, d2, max_len, len, dist);
+        if (agree0 && in_window(d0)) extend(cur, d0, max_len, len, dist);
+        if (agree1 && in_window(d1)) extend(cur, d1, max_len, len, dist);
+        if (agree2 && row_ != 0 && p >= row_) extend(cur, row_, max_len, len, dist);
     }
 
     // Call between blocks: restarts the table before relative positions could overflow.
@@ -712,14 +714,7 @@ public:
 private:
     static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
 
-    // Whether the candidate d back (1 <= d <= kWindow, else no candidate) agrees with cur on
-    // 4 bytes. An invalid d loads cur itself instead (always readable) and is masked out, so
-    // the compiler can select the address rather than branch.
-    static bool agrees4(const std::uint8_t* cur, std::uint32_t v, std::size_t d) {
-        const std::size_t valid = d - 1 < static_cast<std::size_t>(kWindow) ? 1 : 0;
-        const std::size_t back = d & (0 - valid);  // arithmetic, so no branch
-        return (valid & static_cast<std::size_t>(load32(cur - back) == v)) != 0;
-    }
+    static bool in_window(std::size_t d) { return d - 1 < static_cast<std::size_t>(kWindow); }
 
     // Takes the match at distance d (which agrees on 4 bytes) when it is longer than len (cheap
     // rejection first: it must agree at the current best length).
