@@ -621,11 +621,14 @@ private:
 // and the second candidate with it 1.042x (worst 1.14x), for about 1.25x the instructions of
 // the matcher. Skipping ahead over long literal runs (LZ4's fast mode) gained nothing
 // measurable here.
+// The table stores positions modulo 2^16 (256 KiB for 2^16 buckets of two): a distance is
+// recovered modulo 2^16 too, so an entry older than 64 KiB, or one never written, names some
+// other position of the data, which is as good a candidate as any (its bytes are compared). Half
+// the memory of 32-bit positions: on board's overlay 1.35x the speed, the table no longer
+// crowding the band out of the core's cache (the files change by under 0.1 %).
 constexpr int kFastHashBits = 16;
 constexpr std::size_t kFastInsert = 8;
 constexpr int kFastLazy = 32;
-// Positions are stored 32-bit relative to `base`; past 2^31 bytes the table restarts empty.
-constexpr std::size_t kFastRebase = std::size_t{1} << 31;
 
 // Four bytes as a little-endian number on every host (one load where the host is little-endian).
 inline std::uint32_t load32(const std::uint8_t* p) {
@@ -666,14 +669,14 @@ class FastMatcher {
 public:
     FastMatcher(const std::uint8_t* data, std::size_t size, std::size_t row_distance)
         : data_(data), size_(size), row_(row_distance > static_cast<std::size_t>(kWindow) ? 0 : row_distance),
-          bucket_(std::size_t{2} << kFastHashBits, kEmpty) {}
+          bucket_(std::size_t{2} << kFastHashBits, 0) {}
 
     // Enters p, a position inside a match, as the latest of its bucket without pushing the older
     // entry out: the older entries stay positions that were searched, which keeps more
     // different places in the table (1.2 % smaller files than shifting on the 26 PNGs).
     void insert(std::size_t p) {
         if (p + 4 > size_) return;
-        bucket_[2 * fast_hash(load32(data_ + p))] = static_cast<std::uint32_t>(p - base_);
+        bucket_[2 * fast_hash(load32(data_ + p))] = static_cast<std::uint16_t>(p);
     }
 
     // The longest match at p with its candidates (len 0 if none has 4 bytes), then enters p.
@@ -688,32 +691,21 @@ public:
         if (p + 4 > size_) return;
         const std::uint8_t* cur = data_ + p;
         const std::uint32_t v = load32(cur);
-        std::uint32_t* slot = bucket_.data() + 2 * fast_hash(v);
-        const std::size_t rel = p - base_;
-        // kEmpty entries give distances past the window.
-        const std::size_t d0 = rel - slot[0], d1 = rel - slot[1];
+        std::uint16_t* slot = bucket_.data() + 2 * fast_hash(v);
+        const std::size_t d0 = (p - slot[0]) & 0xFFFFu, d1 = (p - slot[1]) & 0xFFFFu;
         slot[1] = slot[0];
-        slot[0] = static_cast<std::uint32_t>(rel);
+        slot[0] = static_cast<std::uint16_t>(p);
         const bool agree0 = load32(cur - std::min(d0, p)) == v;
         const bool agree1 = load32(cur - std::min(d1, p)) == v;
         const bool agree2 = load32(cur - std::min(row_, p)) == v;
         if (!(agree0 | agree1 | agree2)) return;
         const int max_len = static_cast<int>(std::min<std::size_t>(kMaxMatch, size_ - p));
-        if (agree0 && in_window(d0)) extend(cur, d0, max_len, len, dist);
-        if (agree1 && in_window(d1)) extend(cur, d1, max_len, len, dist);
+        if (agree0 && in_window(d0) && d0 <= p) extend(cur, d0, max_len, len, dist);
+        if (agree1 && in_window(d1) && d1 <= p) extend(cur, d1, max_len, len, dist);
         if (agree2 && row_ != 0 && p >= row_) extend(cur, row_, max_len, len, dist);
     }
 
-    // Call between blocks: restarts the table before relative positions could overflow.
-    void rebase(std::size_t p) {
-        if (p - base_ < kFastRebase) return;
-        std::fill(bucket_.begin(), bucket_.end(), kEmpty);
-        base_ = p;
-    }
-
 private:
-    static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
-
     static bool in_window(std::size_t d) { return d - 1 < static_cast<std::size_t>(kWindow); }
 
     // Takes the match at distance d (which agrees on 4 bytes) when it is longer than len (cheap
@@ -732,8 +724,7 @@ private:
     const std::uint8_t* data_;
     std::size_t size_;
     std::size_t row_;
-    std::size_t base_ = 0;
-    std::vector<std::uint32_t> bucket_;  // [2h] the latest position with hash h, [2h + 1] the one before
+    std::vector<std::uint16_t> bucket_;  // [2h] the latest position with hash h, [2h + 1] the one before
 };
 
 void compress_fast(const std::uint8_t* data, std::size_t size, bool last, BitWriter& w, const Codes& fixed,
@@ -773,9 +764,6 @@ void compress_fast(const std::uint8_t* data, std::size_t size, bool last, BitWri
             write_block(w, block, data + block_start, i - block_start, false, fixed, dynamic);
             block.clear();
             block_start = i;
-            // A block covers at most kBlockSymbols * kMaxMatch bytes, so positions checked here
-            // stay far below 2^32 - base.
-            matcher.rebase(i);
         }
     }
     write_block(w, block, data + block_start, size - block_start, last, fixed, dynamic);
