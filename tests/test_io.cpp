@@ -317,6 +317,28 @@ TEST_CASE("zlib stream round trips, including long runs of deferred matches", "[
     const std::uint32_t apart = ccm::detail::adler32(noise.data(), 12345);
     CHECK(ccm::detail::adler32(noise.data() + 12345, noise.size() - 12345, apart) ==
           ccm::detail::adler32(noise.data(), noise.size()));
+    // Adler-32 against its definition (RFC 1950 section 8.2, reduced after every byte), on
+    // all-0xFF bytes (the largest sums) and noise, at lengths around the 16-byte chunks and the
+    // 5552-byte blocks of the fast loop, from 1 and from a running value.
+    const auto by_definition = [](const std::uint8_t* data, std::size_t size, std::uint32_t adler) {
+        std::uint32_t a = adler & 0xFFFFu, b = adler >> 16;
+        for (std::size_t i = 0; i < size; ++i) {
+            a = (a + data[i]) % 65521u;
+            b = (b + a) % 65521u;
+        }
+        return (b << 16) | a;
+    };
+    const std::vector<std::uint8_t> ones(3 * 5552 + 40, 0xFF);
+    const std::uint32_t running = by_definition(ones.data(), 4000, 1);  // large a and b
+    for (const std::vector<std::uint8_t>* bytes : {&ones, &noise}) {
+        for (std::size_t size = 0; size < 3 * 5552 + 40; size += size < 40 ? 1 : size % 5552 < 40 ? 1 : 97) {
+            INFO("size " << size);
+            CHECK(ccm::detail::adler32(bytes->data(), size) == by_definition(bytes->data(), size, 1));
+            CHECK(ccm::detail::adler32(bytes->data(), size, running) == by_definition(bytes->data(), size, running));
+        }
+    }
+    CHECK(ccm::detail::adler32(staircases.data(), staircases.size()) ==
+          by_definition(staircases.data(), staircases.size(), 1));
 }
 
 TEST_CASE("PNG encoder compresses", "[io][png]") {
