@@ -695,9 +695,11 @@ public:
         const std::size_t d0 = (p - slot[0]) & 0xFFFFu, d1 = (p - slot[1]) & 0xFFFFu;
         slot[1] = slot[0];
         slot[0] = static_cast<std::uint16_t>(p);
-        const bool agree0 = load32(cur - std::min(d0, p)) == v;
-        const bool agree1 = load32(cur - std::min(d1, p)) == v;
-        const bool agree2 = load32(cur - std::min(row_, p)) == v;
+        // From 64 KiB on every distance below 2^16 (row_ too) is inside the data: no clamp.
+        const bool far = p >= 0x10000u;
+        const bool agree0 = load32(cur - (far ? d0 : std::min(d0, p))) == v;
+        const bool agree1 = load32(cur - (far ? d1 : std::min(d1, p))) == v;
+        const bool agree2 = load32(cur - (far ? row_ : std::min(row_, p))) == v;
         if (!(agree0 | agree1 | agree2)) return;
         const int max_len = static_cast<int>(std::min<std::size_t>(kMaxMatch, size_ - p));
         if (agree0 && in_window(d0) && d0 <= p) extend(cur, d0, max_len, len, dist);
