@@ -464,21 +464,28 @@ constexpr std::size_t kMaxSymbolBytes = 6;
 
 // Without a branch on literal or match (it mispredicted on photos about every third symbol): a
 // literal's distance part is kNoDistance's zero bits.
+// Room is taken kWriteBatch symbols at a time: the vector's growth zero-fills what it adds, and
+// room for a whole block at once (196 KiB) zero-filled five times the bytes the PNG bands end up
+// with.
+constexpr std::size_t kWriteBatch = 2048;
+
 void write_symbols(BitWriter& w, const Symbol* symbols, std::size_t count, const Codes& c) {
     SymbolCodes t;
     make_symbol_codes(c, t);
-    BitSink sink = w.open((count + 1) * kMaxSymbolBytes);
-    for (std::size_t k = 0; k < count; ++k) {
-        const Symbol s = symbols[k];
-        const std::size_t code = s & 1023u, slot = (s >> kSlotShift) & 31u;
-        const std::uint64_t extra = s >> kExtraShift;
-        sink.append(t.bits[code], t.count[code]);
-        sink.append(t.dist_bits[slot] | (extra << t.dist_code_len[slot]), t.dist_count[slot]);
-        sink.flush();
+    for (std::size_t from = 0; from < count; from += kWriteBatch) {
+        const std::size_t to = std::min(count, from + kWriteBatch);
+        BitSink sink = w.open((to - from) * kMaxSymbolBytes);
+        for (std::size_t k = from; k < to; ++k) {
+            const Symbol s = symbols[k];
+            const std::size_t code = s & 1023u, slot = (s >> kSlotShift) & 31u;
+            const std::uint64_t extra = s >> kExtraShift;
+            sink.append(t.bits[code], t.count[code]);
+            sink.append(t.dist_bits[slot] | (extra << t.dist_code_len[slot]), t.dist_count[slot]);
+            sink.flush();
+        }
+        w.close(sink);
     }
-    sink.append(c.lit_code[kEndOfBlock], c.lit_len[kEndOfBlock]);
-    sink.flush();
-    w.close(sink);
+    w.put(c.lit_code[kEndOfBlock], c.lit_len[kEndOfBlock]);
 }
 
 // Writes one block (possibly several stored blocks) for `symbols`, which encode raw[0..n).
