@@ -73,62 +73,132 @@ constexpr std::array<std::uint8_t, kMaxMatch + 1> make_length_index() {
 }
 constexpr auto kLengthIndex = make_length_index();
 
-// Distance code by (distance - 1): direct below 256; above, by (distance - 1) >> 7, which works
-// because every base from 257 on is 1 + a multiple of 128.
-constexpr std::array<std::uint8_t, 512> make_dist_index() {
-    std::array<std::uint8_t, 512> t{};
-    for (int i = 0; i < 512; ++i) {
-        const int d = (i < 256 ? i : (i - 256) << 7) + 1;
+// Distance 1..32768 -> distance code 0..29: direct up to 256; above, by 257 + (distance - 1)
+// >> 7, which works because every base from 257 on is 1 + a multiple of 128.
+constexpr std::array<std::uint8_t, 514> make_dist_slot() {
+    std::array<std::uint8_t, 514> t{};
+    for (int i = 1; i < 514; ++i) {
+        const int d = i <= 256 ? i : ((i - 257) << 7) + 1;
         int code = 0;
         while (code + 1 < kNumDist && kDistBase[code + 1] <= d) ++code;
         t[i] = static_cast<std::uint8_t>(code);
     }
     return t;
 }
-constexpr auto kDistIndex = make_dist_index();
+constexpr auto kDistSlot = make_dist_slot();
 
-inline int dist_code(int dist) {
-    const int d = dist - 1;
-    return d < 256 ? kDistIndex[d] : kDistIndex[256 + (d >> 7)];
+// The index is selected by a mask (all ones above 256), not a branch (it mispredicted on photos).
+inline int dist_slot(int dist) {
+    const int big = (256 - dist) >> 31;
+    return kDistSlot[(dist & ~big) | ((257 + ((dist - 1) >> 7)) & big)];
 }
 
-// A literal (dist == 0, value = byte) or a match (value = length, dist = distance).
-struct Symbol {
-    std::uint16_t value;
-    std::uint16_t dist;
+// A literal or a match, packed for the writer (write_symbols) so that it needs no branch and no
+// distance look-up: bits 0..9 index its table of literal and length codes (the byte, or 256 +
+// length), bits 10..14 are the distance code (kNoDistance, which writes nothing, for a
+// literal), bits 15..27 the distance's extra-bits value (< 2^13).
+using Symbol = std::uint32_t;
+constexpr int kNoDistance = kNumDist;
+constexpr int kSlotShift = 10;
+constexpr int kExtraShift = 15;
+
+// The symbols of the block being built and their frequencies, counted as the matcher emits
+// them: counting them in a pass of their own mispredicted on every literal/match alternation.
+// The buffer is not zeroed: every symbol is written before it is read.
+struct SymbolBlock {
+    std::unique_ptr<Symbol[]> symbols;
+    std::size_t count = 0;
+    std::array<std::uint32_t, kNumLitLen> lit_freq{};
+    std::array<std::uint32_t, kNumDist> dist_freq{};
+
+    explicit SymbolBlock(std::size_t capacity) : symbols(new Symbol[capacity]) {}
+    void literal(std::uint8_t byte) {
+        symbols[count++] = Symbol{byte} | (Symbol{kNoDistance} << kSlotShift);
+        ++lit_freq[byte];
+    }
+    void match(int len, int dist) {
+        const int slot = dist_slot(dist);
+        symbols[count++] = static_cast<Symbol>(256 + len) | (static_cast<Symbol>(slot) << kSlotShift) |
+                           (static_cast<Symbol>(dist - kDistBase[slot]) << kExtraShift);
+        ++lit_freq[257 + kLengthIndex[len]];
+        ++dist_freq[slot];
+    }
+    void clear() {
+        count = 0;
+        lit_freq.fill(0);
+        dist_freq.fill(0);
+    }
 };
 
-// LSB-first bit packing (section 3.1.1). Bits collect in a 64-bit buffer and leave it four
-// bytes at a time into space grown in large steps: a capacity check per byte (push_back) was a
-// tenth of the PNG encoder's time. The bytes are the same as with byte-wise output.
+// Eight bytes stored little-endian on every host (one store where the host is little-endian).
+inline void store64le(std::uint8_t* p, std::uint64_t v) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    v = __builtin_bswap64(v);
+#endif
+    std::memcpy(p, &v, 8);
+}
+
+// LSB-first bit packing (section 3.1.1) into reserved room. Bits collect in a 64-bit buffer;
+// after every flush it holds fewer than 8 bits, and a flush stores all eight buffer bytes at
+// once and advances by the whole bytes among them (the bytes past those are zeros, overwritten
+// later): no branch on the bit count, one store per symbol instead of one per 32 bits behind a
+// test. A value type so that the compiler keeps it in registers: the byte stores could alias
+// the members of an object in memory, which made it reload them after every store.
+struct BitSink {
+    std::uint8_t* at;
+    std::uint64_t buffer;
+    int count;
+    // count <= 56 bits in all between flushes (the buffer holds < 8 after one).
+    void append(std::uint64_t bits, int n) {
+        buffer |= bits << count;
+        count += n;
+    }
+    void flush() {
+        store64le(at, buffer);
+        const int bytes = count >> 3;
+        at += bytes;
+        buffer >>= 8 * bytes;  // < 64: count <= 63
+        count &= 7;
+    }
+};
+
+// The output vector behind BitSinks: grows it, and carries the bits between them. The bytes are
+// the same as with byte-wise output. Writers of many symbols open a sink with room for all of
+// them at once; put opens one for its own few bits.
 class BitWriter {
 public:
     explicit BitWriter(std::vector<std::uint8_t>& out) : out_(out), pos_(out.size()) {}
-    // count <= 32, and the buffer holds < 32 bits between calls, so it never overflows.
-    void put(std::uint32_t bits, int count) {
-        buffer_ |= static_cast<std::uint64_t>(bits) << count_;
-        count_ += count;
-        if (count_ >= 32) {
-            if (out_.size() - pos_ < 4) grow();
-            std::uint8_t* d = out_.data() + pos_;
-            d[0] = static_cast<std::uint8_t>(buffer_);
-            d[1] = static_cast<std::uint8_t>(buffer_ >> 8);
-            d[2] = static_cast<std::uint8_t>(buffer_ >> 16);
-            d[3] = static_cast<std::uint8_t>(buffer_ >> 24);
-            pos_ += 4;
-            buffer_ >>= 32;
-            count_ -= 32;
-        }
+    // A sink with room for `bytes` bytes and the 8-byte store of each flush; close it before
+    // any other call.
+    BitSink open(std::size_t bytes) {
+        if (out_.size() - pos_ < bytes + 8) grow(bytes + 8);
+        return BitSink{out_.data() + pos_, buffer_, count_};
     }
-    // Pads to a byte boundary and writes out the whole bytes still buffered.
+    void close(const BitSink& sink) {
+        pos_ = static_cast<std::size_t>(sink.at - out_.data());
+        buffer_ = sink.buffer;
+        count_ = sink.count;
+    }
+    // count <= 32.
+    void put(std::uint32_t bits, int count) {
+        BitSink sink = open(8);
+        sink.append(bits, count);
+        sink.flush();
+        close(sink);
+    }
+    // Pads to a byte boundary (zeros: the buffer's bits above count_ are zero).
     void align() {
-        if (count_ % 8) put(0, 8 - count_ % 8);
-        while (count_ > 0) {
-            if (out_.size() == pos_) grow();
-            out_[pos_++] = static_cast<std::uint8_t>(buffer_);
-            buffer_ >>= 8;
-            count_ -= 8;
-        }
+        BitSink sink = open(8);
+        sink.count = (sink.count + 7) & ~7;
+        sink.flush();
+        close(sink);
+    }
+    // Whole bytes on a byte boundary (call after align).
+    void put_bytes(const std::uint8_t* data, std::size_t n) {
+        BitSink sink = open(n);
+        if (n) std::memcpy(sink.at, data, n);
+        sink.at += n;
+        close(sink);
     }
     // Aligns and gives `out` its final size (call once, at the end).
     void finish() {
@@ -137,10 +207,10 @@ public:
     }
 
 private:
-    // By an eighth (at least 64 KiB): resize writes zeros into what it adds, so growing by
-    // doubling made up to twice the stream resident; the vector's capacity still grows
-    // geometrically, so the reallocations stay amortised.
-    void grow() { out_.resize(pos_ + std::max<std::size_t>(std::size_t{1} << 16, pos_ / 8)); }
+    // By an eighth (at least 64 KiB, at least `need`): resize writes zeros into what it adds, so
+    // growing by doubling made up to twice the stream resident; the vector's capacity still
+    // grows geometrically, so the reallocations stay amortised.
+    void grow(std::size_t need) { out_.resize(pos_ + std::max({std::size_t{1} << 16, pos_ / 8, need})); }
     std::vector<std::uint8_t>& out_;
     std::size_t pos_;
     std::uint64_t buffer_ = 0;
@@ -360,37 +430,71 @@ void plan_dynamic(const std::uint32_t* lit_freq, const std::uint32_t* dist_freq,
     plan.bits = bits + data_bits(lit_freq, dist_freq, plan.codes);
 }
 
+// Every symbol's code as one bit string (section 3.2.5: a length's code, then its extra bits),
+// by a Symbol's low bits: [0, 256) the literals, 256 + len the lengths 3..258; and each
+// distance code, kNoDistance writing nothing. One table look-up per part.
+struct SymbolCodes {
+    std::array<std::uint32_t, 256 + kMaxMatch + 1> bits{};
+    std::array<std::uint8_t, 256 + kMaxMatch + 1> count{};
+    std::array<std::uint32_t, kNumDist + 1> dist_bits{};
+    std::array<std::uint8_t, kNumDist + 1> dist_code_len{};
+    std::array<std::uint8_t, kNumDist + 1> dist_count{};
+};
+
+void make_symbol_codes(const Codes& c, SymbolCodes& t) {
+    for (int b = 0; b < 256; ++b) {
+        t.bits[b] = c.lit_code[b];
+        t.count[b] = c.lit_len[b];
+    }
+    for (int len = kMinMatch; len <= kMaxMatch; ++len) {
+        const int li = kLengthIndex[len];
+        const int code_len = c.lit_len[257 + li];
+        t.bits[256 + len] = c.lit_code[257 + li] | (static_cast<std::uint32_t>(len - kLengthBase[li]) << code_len);
+        t.count[256 + len] = static_cast<std::uint8_t>(code_len + kLengthExtra[li]);
+    }
+    for (int d = 0; d < kNumDist; ++d) {
+        t.dist_bits[d] = c.dist_code[d];
+        t.dist_code_len[d] = c.dist_len[d];
+        t.dist_count[d] = static_cast<std::uint8_t>(c.dist_len[d] + kDistExtra[d]);
+    }
+}
+
+// At most 15 + 5 bits of length and 15 + 13 of distance: 48 bits a symbol, so one flush each.
+constexpr std::size_t kMaxSymbolBytes = 6;
+
+// Without a branch on literal or match (it mispredicted on photos about every third symbol): a
+// literal's distance part is kNoDistance's zero bits.
+// Room is taken kWriteBatch symbols at a time: the vector's growth zero-fills what it adds, and
+// room for a whole block at once (196 KiB) zero-filled five times the bytes the PNG bands end up
+// with.
+constexpr std::size_t kWriteBatch = 2048;
+
 void write_symbols(BitWriter& w, const Symbol* symbols, std::size_t count, const Codes& c) {
-    for (std::size_t k = 0; k < count; ++k) {
-        const Symbol s = symbols[k];
-        if (s.dist == 0) {
-            w.put(c.lit_code[s.value], c.lit_len[s.value]);
-            continue;
+    SymbolCodes t;
+    make_symbol_codes(c, t);
+    for (std::size_t from = 0; from < count; from += kWriteBatch) {
+        const std::size_t to = std::min(count, from + kWriteBatch);
+        BitSink sink = w.open((to - from) * kMaxSymbolBytes);
+        for (std::size_t k = from; k < to; ++k) {
+            const Symbol s = symbols[k];
+            const std::size_t code = s & 1023u, slot = (s >> kSlotShift) & 31u;
+            const std::uint64_t extra = s >> kExtraShift;
+            sink.append(t.bits[code], t.count[code]);
+            sink.append(t.dist_bits[slot] | (extra << t.dist_code_len[slot]), t.dist_count[slot]);
+            sink.flush();
         }
-        const int li = kLengthIndex[s.value];
-        w.put(c.lit_code[257 + li], c.lit_len[257 + li]);
-        if (kLengthExtra[li]) w.put(s.value - kLengthBase[li], kLengthExtra[li]);
-        const int di = dist_code(s.dist);
-        w.put(c.dist_code[di], c.dist_len[di]);
-        if (kDistExtra[di]) w.put(s.dist - kDistBase[di], kDistExtra[di]);
+        w.close(sink);
     }
     w.put(c.lit_code[kEndOfBlock], c.lit_len[kEndOfBlock]);
 }
 
 // Writes one block (possibly several stored blocks) for `symbols`, which encode raw[0..n).
-void write_block(BitWriter& w, const Symbol* symbols, std::size_t count, const std::uint8_t* raw, std::size_t n,
-                 bool final, const Codes& fixed, bool try_dynamic) {
-    std::array<std::uint32_t, kNumLitLen> lit_freq{};
-    std::array<std::uint32_t, kNumDist> dist_freq{};
-    for (std::size_t k = 0; k < count; ++k) {
-        const Symbol s = symbols[k];
-        if (s.dist == 0) {
-            ++lit_freq[s.value];
-        } else {
-            ++lit_freq[257 + kLengthIndex[s.value]];
-            ++dist_freq[dist_code(s.dist)];
-        }
-    }
+void write_block(BitWriter& w, SymbolBlock& block, const std::uint8_t* raw, std::size_t n, bool final,
+                 const Codes& fixed, bool try_dynamic) {
+    const Symbol* symbols = block.symbols.get();
+    const std::size_t count = block.count;
+    std::array<std::uint32_t, kNumLitLen>& lit_freq = block.lit_freq;
+    const std::array<std::uint32_t, kNumDist>& dist_freq = block.dist_freq;
     lit_freq[kEndOfBlock] = 1;
 
     const std::uint64_t fixed_bits = 3 + data_bits(lit_freq.data(), dist_freq.data(), fixed);
@@ -413,7 +517,7 @@ void write_block(BitWriter& w, const Symbol* symbols, std::size_t count, const s
             w.align();
             w.put(static_cast<std::uint32_t>(len), 16);
             w.put(static_cast<std::uint32_t>(~len & 0xFFFFu), 16);
-            for (std::size_t i = 0; i < len; ++i) w.put(raw[done + i], 8);
+            w.put_bytes(raw + done, len);
             done += len;
         } while (done < n);
         return;
@@ -524,11 +628,14 @@ private:
 // and the second candidate with it 1.042x (worst 1.14x), for about 1.25x the instructions of
 // the matcher. Skipping ahead over long literal runs (LZ4's fast mode) gained nothing
 // measurable here.
+// The table stores positions modulo 2^16 (256 KiB for 2^16 buckets of two): a distance is
+// recovered modulo 2^16 too, so an entry older than 64 KiB, or one never written, names some
+// other position of the data, which is as good a candidate as any (its bytes are compared). Half
+// the memory of 32-bit positions: on board's overlay 1.35x the speed, the table no longer
+// crowding the band out of the core's cache (the files change by under 0.1 %).
 constexpr int kFastHashBits = 16;
 constexpr std::size_t kFastInsert = 8;
 constexpr int kFastLazy = 32;
-// Positions are stored 32-bit relative to `base`; past 2^31 bytes the table restarts empty.
-constexpr std::size_t kFastRebase = std::size_t{1} << 31;
 
 // Four bytes as a little-endian number on every host (one load where the host is little-endian).
 inline std::uint32_t load32(const std::uint8_t* p) {
@@ -542,14 +649,22 @@ inline std::uint32_t load32(const std::uint8_t* p) {
 inline std::uint32_t fast_hash(std::uint32_t v) { return (v * 0x9E3779B1u) >> (32 - kFastHashBits); }
 
 // Length of the common prefix of a and b, at most max_len: eight bytes at a time while they
-// agree, then bytewise (endian-neutral).
+// agree; where they first differ, the lowest set bit of the XOR of the little-endian loads
+// names the byte (GCC and Clang), else bytewise. The bytewise tail after an 8-byte mismatch
+// was the matcher's most mispredicted branch.
 inline int common_length(const std::uint8_t* a, const std::uint8_t* b, int start, int max_len) {
     int n = start;
     while (n + 8 <= max_len) {
         std::uint64_t x, y;
         std::memcpy(&x, a + n, 8);
         std::memcpy(&y, b + n, 8);
-        if (x != y) break;
+        if (x != y) {
+#if defined(__GNUC__) && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+            return n + (__builtin_ctzll(x ^ y) >> 3);
+#else
+            break;
+#endif
+        }
         n += 8;
     }
     while (n < max_len && a[n] == b[n]) ++n;
@@ -561,49 +676,54 @@ class FastMatcher {
 public:
     FastMatcher(const std::uint8_t* data, std::size_t size, std::size_t row_distance)
         : data_(data), size_(size), row_(row_distance > static_cast<std::size_t>(kWindow) ? 0 : row_distance),
-          bucket_(std::size_t{2} << kFastHashBits, kEmpty) {}
+          bucket_(std::size_t{2} << kFastHashBits, 0) {}
 
     // Enters p, a position inside a match, as the latest of its bucket without pushing the older
     // entry out: the older entries stay positions that were searched, which keeps more
     // different places in the table (1.2 % smaller files than shifting on the 26 PNGs).
     void insert(std::size_t p) {
         if (p + 4 > size_) return;
-        bucket_[2 * fast_hash(load32(data_ + p))] = static_cast<std::uint32_t>(p - base_);
+        bucket_[2 * fast_hash(load32(data_ + p))] = static_cast<std::uint16_t>(p);
     }
 
     // The longest match at p with its candidates (len 0 if none has 4 bytes), then enters p.
+    // First, without branches, which candidates agree with p on 4 bytes, each loaded from at
+    // most p bytes back so that the load is always inside the data whatever the distance: at
+    // most positions that is none of them, and one well-predicted test settles it (testing the
+    // candidates one by one mispredicted about once a position on photos). Only candidates that
+    // agree are then checked against the window (a clamped one that agrees by chance fails it).
     void find(std::size_t p, int& len, std::size_t& dist) {
         len = 0;
         dist = 0;
         if (p + 4 > size_) return;
-        const std::uint32_t v = load32(data_ + p);
-        std::uint32_t* slot = bucket_.data() + 2 * fast_hash(v);
-        const int max_len = static_cast<int>(std::min<std::size_t>(kMaxMatch, size_ - p));
-        // kEmpty entries give distances past the window, so they need no test of their own.
-        try_candidate(p, v, p - base_ - slot[0], max_len, len, dist);
-        try_candidate(p, v, p - base_ - slot[1], max_len, len, dist);
-        if (row_ != 0 && p >= row_) try_candidate(p, v, row_, max_len, len, dist);
+        const std::uint8_t* cur = data_ + p;
+        const std::uint32_t v = load32(cur);
+        std::uint16_t* slot = bucket_.data() + 2 * fast_hash(v);
+        const std::size_t d0 = (p - slot[0]) & 0xFFFFu, d1 = (p - slot[1]) & 0xFFFFu;
         slot[1] = slot[0];
-        slot[0] = static_cast<std::uint32_t>(p - base_);
-    }
-
-    // Call between blocks: restarts the table before relative positions could overflow.
-    void rebase(std::size_t p) {
-        if (p - base_ < kFastRebase) return;
-        std::fill(bucket_.begin(), bucket_.end(), kEmpty);
-        base_ = p;
+        slot[0] = static_cast<std::uint16_t>(p);
+        // From 64 KiB on every distance below 2^16 (row_ too) is inside the data: no clamp.
+        const bool far = p >= 0x10000u;
+        const bool agree0 = load32(cur - (far ? d0 : std::min(d0, p))) == v;
+        const bool agree1 = load32(cur - (far ? d1 : std::min(d1, p))) == v;
+        const bool agree2 = load32(cur - (far ? row_ : std::min(row_, p))) == v;
+        if (!(agree0 | agree1 | agree2)) return;
+        const int max_len = static_cast<int>(std::min<std::size_t>(kMaxMatch, size_ - p));
+        if (agree0 && in_window(d0) && d0 <= p) extend(cur, d0, max_len, len, dist);
+        if (agree1 && in_window(d1) && d1 <= p) extend(cur, d1, max_len, len, dist);
+        if (agree2 && row_ != 0 && p >= row_) extend(cur, row_, max_len, len, dist);
     }
 
 private:
-    static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+    static bool in_window(std::size_t d) { return d - 1 < static_cast<std::size_t>(kWindow); }
 
-    // Takes the match at distance d when it is longer than len (cheap rejection first: it must
-    // agree on the first 4 bytes and at the current best length).
-    void try_candidate(std::size_t p, std::uint32_t v, std::size_t d, int max_len, int& len, std::size_t& dist) const {
-        if (d == 0 || d > static_cast<std::size_t>(kWindow) || d == dist || len >= max_len) return;
-        const std::uint8_t* c = data_ + p - d;
-        if (load32(c) != v || (len != 0 && c[len] != data_[p + len])) return;
-        const int n = common_length(c, data_ + p, 4, max_len);
+    // Takes the match at distance d (which agrees on 4 bytes) when it is longer than len (cheap
+    // rejection first: it must agree at the current best length).
+    static void extend(const std::uint8_t* cur, std::size_t d, int max_len, int& len, std::size_t& dist) {
+        if (d == dist || len >= max_len) return;
+        const std::uint8_t* c = cur - d;
+        if (len != 0 && c[len] != cur[len]) return;
+        const int n = common_length(c, cur, 4, max_len);
         if (n > len) {
             len = n;
             dist = d;
@@ -613,14 +733,13 @@ private:
     const std::uint8_t* data_;
     std::size_t size_;
     std::size_t row_;
-    std::size_t base_ = 0;
-    std::vector<std::uint32_t> bucket_;  // [2h] the latest position with hash h, [2h + 1] the one before
+    std::vector<std::uint16_t> bucket_;  // [2h] the latest position with hash h, [2h + 1] the one before
 };
 
 void compress_fast(const std::uint8_t* data, std::size_t size, bool last, BitWriter& w, const Codes& fixed,
-                   bool dynamic, std::size_t row_distance, Symbol* symbols) {
+                   bool dynamic, std::size_t row_distance, SymbolBlock& block) {
     FastMatcher matcher(data, size, row_distance);
-    std::size_t count = 0, block_start = 0, i = 0;
+    std::size_t block_start = 0, i = 0;
     while (i < size) {
         int len = 0;
         std::size_t dist = 0;
@@ -632,42 +751,38 @@ void compress_fast(const std::uint8_t* data, std::size_t size, bool last, BitWri
             matcher.find(i + 1, next_len, next_dist);
             entered = i + 2;
             if (next_len > len) {
-                symbols[count++] = Symbol{data[i], 0};
+                block.literal(data[i]);
                 ++i;
                 len = next_len;
                 dist = next_dist;
             }
         }
         if (len > 0) {
-            symbols[count++] = Symbol{static_cast<std::uint16_t>(len), static_cast<std::uint16_t>(dist)};
+            block.match(len, static_cast<int>(dist));
             const std::size_t end = i + static_cast<std::size_t>(len);
             const std::size_t head_end = std::min(end, i + 1 + kFastInsert);
             for (std::size_t p = entered; p < head_end; ++p) matcher.insert(p);
             for (std::size_t p = std::max(head_end, end - kFastInsert); p < end; ++p) matcher.insert(p);
             i = end;
         } else {
-            symbols[count++] = Symbol{data[i], 0};
+            block.literal(data[i]);
             ++i;
         }
         // Room for the two symbols one step can add.
-        if (count + 2 > kBlockSymbols) {
-            write_block(w, symbols, count, data + block_start, i - block_start, false, fixed, dynamic);
-            count = 0;
+        if (block.count + 2 > kBlockSymbols) {
+            write_block(w, block, data + block_start, i - block_start, false, fixed, dynamic);
+            block.clear();
             block_start = i;
-            // A block covers at most kBlockSymbols * kMaxMatch bytes, so positions checked here
-            // stay far below 2^32 - base.
-            matcher.rebase(i);
         }
     }
-    write_block(w, symbols, count, data + block_start, size - block_start, last, fixed, dynamic);
+    write_block(w, block, data + block_start, size - block_start, last, fixed, dynamic);
 }
 
 // Levels 2..9: hash chains with lazy matching (the header of this file). Writes every block, the
 // last one with BFINAL when `last`.
 void compress_chained(const std::uint8_t* data, std::size_t size, bool last, BitWriter& w, const Codes& fixed,
-                      const DeflateOptions& options, Symbol* symbols) {
+                      const DeflateOptions& options, SymbolBlock& block) {
     MatchFinder finder(data, size, options);
-    std::size_t count = 0;
     const int lazy = std::clamp(options.lazy_length, 0, kMaxMatch);
 
     std::size_t block_start = 0;
@@ -677,7 +792,7 @@ void compress_chained(const std::uint8_t* data, std::size_t size, bool last, Bit
     // Emits a match at `at` and inserts the positions it covers from `first_new` on (the ones
     // before were inserted when they were searched).
     auto emit_match = [&](std::size_t at, std::size_t first_new, int len, int dist) {
-        symbols[count++] = Symbol{static_cast<std::uint16_t>(len), static_cast<std::uint16_t>(dist)};
+        block.match(len, static_cast<int>(dist));
         for (std::size_t p = first_new; p < at + static_cast<std::size_t>(len); ++p) finder.insert(p);
     };
     while (i < size) {
@@ -686,7 +801,7 @@ void compress_chained(const std::uint8_t* data, std::size_t size, bool last, Bit
         finder.insert(i);
         if (deferred) {
             if (len > prev_len) {
-                symbols[count++] = Symbol{data[i - 1], 0};
+                block.literal(data[i - 1]);
                 prev_len = len;
                 prev_dist = dist;
                 ++i;
@@ -706,22 +821,21 @@ void compress_chained(const std::uint8_t* data, std::size_t size, bool last, Bit
                 ++i;
             }
         } else {
-            symbols[count++] = Symbol{data[i], 0};
+            block.literal(data[i]);
             ++i;
         }
-        if (count >= kBlockSymbols) {
+        if (block.count >= kBlockSymbols) {
             // The symbols so far stand for data[block_start, covered): a deferred match starts
             // at i - 1 and goes into the next block.
             const std::size_t covered = deferred ? i - 1 : i;
-            write_block(w, symbols, count, data + block_start, covered - block_start, false, fixed,
-                        options.dynamic_huffman);
-            count = 0;
+            write_block(w, block, data + block_start, covered - block_start, false, fixed, options.dynamic_huffman);
+            block.clear();
             block_start = covered;
         }
     }
     // No match can still be deferred here: one is deferred only with at least two bytes to go,
     // and a match found at the next position covers at least three.
-    write_block(w, symbols, count, data + block_start, size - block_start, last, fixed, options.dynamic_huffman);
+    write_block(w, block, data + block_start, size - block_start, last, fixed, options.dynamic_huffman);
 }
 
 }  // namespace
@@ -731,14 +845,13 @@ void deflate_piece(const std::uint8_t* data, std::size_t size, bool last, std::v
     const Codes fixed = fixed_codes();
     BitWriter w(out);
     // A fixed buffer with a count: push_back's capacity check is measurable in this loop. Not
-    // zeroed (every symbol is written before it is read): a piece is only 256 KiB in the PNG
-    // encoder's bands, so zeroing 128 KiB each time would show.
-    std::unique_ptr<Symbol[]> symbol_buffer(new Symbol[kBlockSymbols + 2]);
-    Symbol* const symbols = symbol_buffer.get();
+    // zeroed: a piece is only 256 KiB in the PNG encoder's bands, so zeroing 128 KiB each time
+    // would show.
+    SymbolBlock block(kBlockSymbols + 2);
     if (options.fast)
-        compress_fast(data, size, last, w, fixed, options.dynamic_huffman, options.row_distance, symbols);
+        compress_fast(data, size, last, w, fixed, options.dynamic_huffman, options.row_distance, block);
     else
-        compress_chained(data, size, last, w, fixed, options, symbols);
+        compress_chained(data, size, last, w, fixed, options, block);
     if (!last) {
         // The sync flush: an empty stored block (BFINAL 0, BTYPE 00, then LEN 0 and NLEN
         // 0xFFFF on a byte boundary, RFC 1951 section 3.2.4) ends the piece on a byte boundary.
