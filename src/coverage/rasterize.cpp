@@ -31,6 +31,24 @@ namespace {
 
 double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
+// The appenders below write each field in place. `v.push_back({a, b, c})` builds the struct in a
+// temporary with narrow stores and copies it with one wide load, which stalls store forwarding:
+// that stall took about a quarter of the sweep's time at the error objective's tens of thousands
+// of small polygons (docs/error-mesh.md). Same values, only the stores differ.
+void push_record(std::vector<Record>& row, std::int64_t key, double area, double cover) {
+    Record& rec = row.emplace_back();
+    rec.key = key;
+    rec.area = area;
+    rec.cover = cover;
+}
+
+void push_cell(std::vector<Cell>& cells, std::int32_t x, std::int32_t y, double area) {
+    Cell& cell = cells.emplace_back();
+    cell.x = x;
+    cell.y = y;
+    cell.area = area;
+}
+
 // Books the piece of edge e in one row, between (x0, y0) and (x1, y1), y0 < y1, into `row`,
 // keyed by the shifted local column: the cells' area and cover terms (coverage_internal.hpp).
 void book_row_piece(std::vector<Record>& row, const SweepEdge& e, double x0, double y0, double x1,
@@ -39,9 +57,9 @@ void book_row_piece(std::vector<Record>& row, const SweepEdge& e, double x0, dou
         const double c = std::floor(x0);
         const double dv = e.sign * (y1 - y0);
         if (c == x0) {
-            row.push_back({static_cast<std::int64_t>(c), 0.0, dv});  // on the line: u = 1, column c - 1
+            push_record(row, static_cast<std::int64_t>(c), 0.0, dv);  // on the line: u = 1, column c - 1
         } else {
-            row.push_back({static_cast<std::int64_t>(c) + 1, dv * (1.0 - (x0 - c)), dv});
+            push_record(row, static_cast<std::int64_t>(c) + 1, dv * (1.0 - (x0 - c)), dv);
         }
         return;
     }
@@ -54,7 +72,7 @@ void book_row_piece(std::vector<Record>& row, const SweepEdge& e, double x0, dou
     const double cr = std::ceil(xr) - 1.0;
     if (cl >= cr) {
         const double dv = e.sign * (y1 - y0);
-        row.push_back({static_cast<std::int64_t>(cl) + 1, dv * (1.0 - 0.5 * ((xl - cl) + (xr - cl))), dv});
+        push_record(row, static_cast<std::int64_t>(cl) + 1, dv * (1.0 - 0.5 * ((xl - cl) + (xr - cl))), dv);
         return;
     }
     const double dydx = (e.q.y - e.p.y) / (e.q.x - e.p.x);
@@ -70,7 +88,7 @@ void book_row_piece(std::vector<Record>& row, const SweepEdge& e, double x0, dou
             yb = clamp(e.p.y + (xb - e.p.x) * dydx, y0, y1);
         }
         const double dv = e.sign * std::fabs(yb - ya);
-        row.push_back({static_cast<std::int64_t>(c) + 1, dv * (1.0 - 0.5 * ((xa - c) + (xb - c))), dv});
+        push_record(row, static_cast<std::int64_t>(c) + 1, dv * (1.0 - 0.5 * ((xa - c) + (xb - c))), dv);
         xa = xb;
         ya = yb;
     }
@@ -87,7 +105,11 @@ void add_run(std::vector<Run>& runs, std::int32_t y, std::int32_t x0, std::int32
             return;
         }
     }
-    runs.push_back({y, x0, x1, w});
+    Run& run = runs.emplace_back();  // in place, as push_cell (above)
+    run.y = y;
+    run.x0 = x0;
+    run.x1 = x1;
+    run.winding = w;
 }
 
 // The running cover drifts from its exact value by rounding only (~1e-16 per piece), far below
@@ -189,14 +211,14 @@ void sweep_row(const std::vector<Record>& rec, std::int32_t gx0, std::int32_t gy
         if (near_integer(cover_sum)) {
             add_run(runs, gy, gx0 + static_cast<std::int32_t>(next), gx0 + static_cast<std::int32_t>(k), winding);
         } else if (std::fabs(cover_sum) > kNegligibleArea) {
-            for (std::int64_t g = next; g < k; ++g) cells.push_back({gx0 + static_cast<std::int32_t>(g), gy, -cover_sum});
+            for (std::int64_t g = next; g < k; ++g) push_cell(cells, gx0 + static_cast<std::int32_t>(g), gy, -cover_sum);
         }
         const std::int32_t gx = gx0 + static_cast<std::int32_t>(k);
         if (area == 0.0 && near_integer(cover_sum)) {
             add_run(runs, gy, gx, gx + 1, winding);
         } else {
             const double v = -(cover_sum + area);
-            if (std::fabs(v) > kNegligibleArea) cells.push_back({gx, gy, v});
+            if (std::fabs(v) > kNegligibleArea) push_cell(cells, gx, gy, v);
         }
         cover_sum += cover;
         next = k + 1;
