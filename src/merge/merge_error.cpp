@@ -44,6 +44,8 @@ void Merger::init_error(const std::vector<double>& triangle_moments, PolygonMome
     hregion_.resize(origin_.size());
     for (std::uint32_t h = 0; h < origin_.size(); ++h) hregion_[h] = h / 3;
     scratch_m_.assign(stride_, 0.0);
+    cost_queued_.assign(origin_.size(), 0);
+    queued_cost_.assign(origin_.size(), 0.0);
 }
 
 std::uint32_t Merger::region_of(std::uint32_t h) {
@@ -81,8 +83,17 @@ double Merger::merge_cost(std::uint32_t h, double* cost_nrms) {
 void Merger::push_cost(std::uint32_t h) {
     if (!mergeable_edge(h)) return;
     const std::uint32_t e = std::min(h, twin_[h]);
+    const double cost = merge_cost(e, nullptr);
+    // A merge pushes many edges again at an unchanged cost (the faces of its cuts are pushed and
+    // then the merged face, which holds them; the faces around a moved vertex). The entry
+    // already queued then has the very key (cost, edge) the new one would have, so it stays the
+    // valid one: the valid entries, and with them the order of the merges, are the same, the
+    // heap only holds fewer stale entries.
+    if (cost_queued_[e] && queued_cost_[e] == cost) return;
     stamp_[e] = ++stamp_counter_;
-    cost_heap_.push({merge_cost(e, nullptr), e, stamp_[e]});
+    cost_queued_[e] = 1;
+    queued_cost_[e] = cost;
+    cost_heap_.push({cost, e, stamp_[e]});
 }
 
 void Merger::push_cost_face(std::uint32_t h) {
@@ -123,6 +134,7 @@ void Merger::apply_cuts() {
 std::size_t Merger::pass_cost(std::size_t target, bool perturb_pass, double max_cost_nrms,
                               std::size_t& refused_by_cost) {
     while (!cost_heap_.empty()) cost_heap_.pop();
+    cost_queued_.assign(origin_.size(), 0);
     for (std::uint32_t h = 0; h < origin_.size(); ++h) {
         if (alive_[h] && twin_[h] != kNoIndex && h < twin_[h]) push_cost(h);
     }
@@ -131,6 +143,7 @@ std::size_t Merger::pass_cost(std::size_t target, bool perturb_pass, double max_
     while (!cost_heap_.empty() && (target == 0 || faces_ > target)) {
         const CostEntry top = cost_heap_.top();
         cost_heap_.pop();
+        if (stamp_[top.edge] == top.stamp) cost_queued_[top.edge] = 0;  // the valid entry left
         if (!alive_[top.edge] || stamp_[top.edge] != top.stamp) continue;
         if (target == 0) {
             double cost_nrms = 0.0;

@@ -261,6 +261,10 @@ private:
         }
     };
     std::priority_queue<CostEntry, std::vector<CostEntry>, CostOrder> cost_heap_;
+    // Per half-edge (the smaller of a pair): whether its valid entry (stamp == stamp_) is still
+    // in cost_heap_, and that entry's cost, so push_cost can skip a push that changes nothing.
+    std::vector<std::uint8_t> cost_queued_;
+    std::vector<double> queued_cost_;
     std::vector<double> scratch_m_;
 
     MergeOptions opt_;
