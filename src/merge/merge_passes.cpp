@@ -31,6 +31,10 @@ bool Merger::corners_convex_at(const std::vector<std::uint32_t>& verts, std::siz
 
 bool Merger::angle_kept(Vec2 op, Vec2 oq, Vec2 orr, Vec2 p, Vec2 q, Vec2 r) const {
     const double now = corner_angle(p, q, r);
+    // `required` below is at most the bound, and subtracting the allowance is monotone, so an
+    // angle that meets the bound passes whatever the corner was before: the same decision
+    // without the second atan2 and the orient2d.
+    if (now >= bound_rad_ - kAngleRoundoffRad) return true;
     double required = bound_rad_;
     if (orient2d(op, oq, orr) > 0) required = std::min(bound_rad_, corner_angle(op, oq, orr));
     return now >= required - kAngleRoundoffRad;

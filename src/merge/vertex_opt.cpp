@@ -205,9 +205,11 @@ private:
             const Vec2 v = at(c.face, c.index + 1), vv = at(c.face, c.index + 2);
             if (!(orient2d(u, p, v) > 0) || !(orient2d(uu, u, p) > 0) || !(orient2d(p, v, vv) > 0))
                 return false;
+            // min(bound, angle before) is at most the bound (also when the angle is NaN), so
+            // a new angle that meets the bound passes without computing the old one.
             const auto kept = [&](Vec2 a, Vec2 b, Vec2 cc, Vec2 na, Vec2 nb, Vec2 nc) {
-                return corner_angle(na, nb, nc) >=
-                       std::min(bound_rad_, corner_angle(a, b, cc));
+                const double now = corner_angle(na, nb, nc);
+                return now >= bound_rad_ || now >= std::min(bound_rad_, corner_angle(a, b, cc));
             };
             if (!kept(u, old, v, u, p, v) || !kept(uu, u, old, uu, u, p) || !kept(old, v, vv, p, v, vv))
                 return false;
