@@ -31,6 +31,15 @@ namespace {
 
 double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
+// floor and ceil of a local coordinate (>= 0 after the translation, below 2^31): the
+// truncating conversion is floor there, exactly. std::floor and std::ceil compile to a dozen
+// instructions each without SSE4.1, and book_row_piece needs two per piece.
+double floor_local(double v) { return static_cast<double>(static_cast<std::int64_t>(v)); }
+double ceil_local(double v) {
+    const double t = floor_local(v);
+    return t < v ? t + 1.0 : t;
+}
+
 // The appenders below write each field in place. `v.push_back({a, b, c})` builds the struct in a
 // temporary with narrow stores and copies it with one wide load, which stalls store forwarding:
 // that stall took about a quarter of the sweep's time at the error objective's tens of thousands
@@ -54,7 +63,7 @@ void push_cell(std::vector<Cell>& cells, std::int32_t x, std::int32_t y, double 
 void book_row_piece(std::vector<Record>& row, const SweepEdge& e, double x0, double y0, double x1,
                     double y1) {
     if (x0 == x1) {
-        const double c = std::floor(x0);
+        const double c = floor_local(x0);
         const double dv = e.sign * (y1 - y0);
         if (c == x0) {
             push_record(row, static_cast<std::int64_t>(c), 0.0, dv);  // on the line: u = 1, column c - 1
@@ -68,8 +77,8 @@ void book_row_piece(std::vector<Record>& row, const SweepEdge& e, double x0, dou
     const double xr = rightwards ? x1 : x0;
     const double yl = rightwards ? y0 : y1;
     const double yr = rightwards ? y1 : y0;
-    const double cl = std::floor(xl);
-    const double cr = std::ceil(xr) - 1.0;
+    const double cl = floor_local(xl);
+    const double cr = ceil_local(xr) - 1.0;
     if (cl >= cr) {
         const double dv = e.sign * (y1 - y0);
         push_record(row, static_cast<std::int64_t>(cl) + 1, dv * (1.0 - 0.5 * ((xl - cl) + (xr - cl))), dv);

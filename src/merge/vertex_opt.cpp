@@ -337,11 +337,12 @@ private:
         return gradient_[w];
     }
 
+    // The pixel holding q, clamped into the image. The conversion truncates rather than floors
+    // (std::floor is a dozen instructions without SSE4.1, and this runs for every sample of every
+    // gradient): the two agree for q >= 0, and any q < 0 clamps to 0 either way.
     std::size_t moments_pixel(Vec2 q) const {
-        const std::int32_t x = std::clamp(static_cast<std::int32_t>(std::floor(q.x)), 0,
-                                          static_cast<std::int32_t>(width_) - 1);
-        const std::int32_t y = std::clamp(static_cast<std::int32_t>(std::floor(q.y)), 0,
-                                          static_cast<std::int32_t>(height_) - 1);
+        const std::int32_t x = std::clamp(static_cast<std::int32_t>(q.x), 0, static_cast<std::int32_t>(width_) - 1);
+        const std::int32_t y = std::clamp(static_cast<std::int32_t>(q.y), 0, static_cast<std::int32_t>(height_) - 1);
         return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + x;
     }
 
