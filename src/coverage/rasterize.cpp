@@ -164,8 +164,8 @@ void collect_edges(const Vec2* pts, std::size_t n, double ox, double oy, std::ve
         e.dxdy = (e.q.x - e.p.x) / (e.q.y - e.p.y);
         e.xlo = std::min(e.p.x, e.q.x);
         e.xhi = std::max(e.p.x, e.q.x);
-        e.r0 = std::floor(e.p.y);
-        e.r1 = std::ceil(e.q.y);
+        e.r0 = floor_local(e.p.y);
+        e.r1 = ceil_local(e.q.y);
         edges.push_back(e);
     }
     std::sort(edges.begin(), edges.end(), [](const SweepEdge& l, const SweepEdge& r) { return l.r0 < r.r0; });

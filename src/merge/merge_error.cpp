@@ -32,13 +32,13 @@
 
 namespace ccm::merge_detail {
 
-void Merger::init_error(const std::vector<double>& triangle_moments, PolygonMoments& raster) {
+void Merger::init_error(std::vector<double> triangle_moments, PolygonMoments& raster) {
     error_mode_ = true;
     raster_ = &raster;
     channels_ = raster.channels();
     stride_ = raster.stride();
     const std::size_t nt = origin_.size() / 3;
-    region_m_ = triangle_moments;
+    region_m_ = std::move(triangle_moments);
     region_parent_.resize(nt);
     for (std::uint32_t t = 0; t < nt; ++t) region_parent_[t] = t;
     hregion_.resize(origin_.size());
@@ -93,7 +93,8 @@ void Merger::push_cost(std::uint32_t h) {
     stamp_[e] = ++stamp_counter_;
     cost_queued_[e] = 1;
     queued_cost_[e] = cost;
-    cost_heap_.push({cost, e, stamp_[e]});
+    cost_heap_.push_back({cost, e, stamp_[e]});
+    std::push_heap(cost_heap_.begin(), cost_heap_.end(), CostOrder());
 }
 
 void Merger::push_cost_face(std::uint32_t h) {
@@ -133,7 +134,7 @@ void Merger::apply_cuts() {
 
 std::size_t Merger::pass_cost(std::size_t target, bool perturb_pass, double max_cost_nrms,
                               std::size_t& refused_by_cost) {
-    while (!cost_heap_.empty()) cost_heap_.pop();
+    cost_heap_.clear();
     cost_queued_.assign(origin_.size(), 0);
     for (std::uint32_t h = 0; h < origin_.size(); ++h) {
         if (alive_[h] && twin_[h] != kNoIndex && h < twin_[h]) push_cost(h);
@@ -141,8 +142,9 @@ std::size_t Merger::pass_cost(std::size_t target, bool perturb_pass, double max_
     record_cuts_ = true;
     std::size_t merges = 0;
     while (!cost_heap_.empty() && (target == 0 || faces_ > target)) {
-        const CostEntry top = cost_heap_.top();
-        cost_heap_.pop();
+        std::pop_heap(cost_heap_.begin(), cost_heap_.end(), CostOrder());
+        const CostEntry top = cost_heap_.back();
+        cost_heap_.pop_back();
         if (stamp_[top.edge] == top.stamp) cost_queued_[top.edge] = 0;  // the valid entry left
         if (!alive_[top.edge] || stamp_[top.edge] != top.stamp) continue;
         if (target == 0) {
@@ -421,7 +423,7 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
     if (!st) return st;
     std::vector<double> moments;
     triangle_moments(mesh, raster, moments);
-    merger.init_error(moments, raster);
+    merger.init_error(std::move(moments), raster);
 
     const bool perturb = merge_options.perturb && merge_options.perturb_distance_px > 0;
     ErrorMergeRun run{merger, raster, image, merge_options, options, perturb, error_report};

@@ -66,7 +66,7 @@ public:
     // --- error objective (merge_error.cpp; ccm/error_mesh.hpp) ---------------------------------
     /// Per-triangle moments (stride 1 + 2·channels) and the image (channels interleaved, 0..255)
     /// that cut vertices and recomputations read. Call after build().
-    void init_error(const std::vector<double>& triangle_moments, PolygonMoments& raster);
+    void init_error(std::vector<double> triangle_moments, PolygonMoments& raster);
     /// Merges cheapest first until at most `target` faces (0: threshold mode, refusing merges above
     /// `max_cost_nrms`); with `perturb_pass` the paper's perturbations are allowed. Returns the
     /// number of merges. `on_count` is called at every face count in `counts` on the way down.
@@ -260,7 +260,10 @@ private:
             return x.edge > y.edge;
         }
     };
-    std::priority_queue<CostEntry, std::vector<CostEntry>, CostOrder> cost_heap_;
+    // A binary heap under CostOrder, driven by std::push_heap / std::pop_heap as
+    // std::priority_queue drives its container, so it pops in the same order; a plain vector can
+    // be cleared at once (each pass starts afresh) and keeps its capacity across passes.
+    std::vector<CostEntry> cost_heap_;
     // Per half-edge (the smaller of a pair): whether its valid entry (stamp == stamp_) is still
     // in cost_heap_, and that entry's cost, so push_cost can skip a push that changes nothing.
     std::vector<std::uint8_t> cost_queued_;
