@@ -168,7 +168,11 @@ private:
     struct Scratch;  // the rasteriser's buffers, reused across polygons
     void sweep(const Vec2* pts, std::size_t n);  // the polygon's cells and runs into the scratch
     std::vector<float> samples_;
-    std::vector<double> prefix_;  // per row and channel: W + 1 sums of I, then W + 1 of I²
+    // Per row and prefix position x = 0..W, per channel: the sum of I, then of I², over the
+    // pixels left of x. The two sums of one position lie side by side so that a run's ends
+    // (add_row_run) touch one or two cache lines, not four: the table is tens of MB, and the
+    // error objective reads it in cost order, all over the image.
+    std::vector<double> prefix_;
     std::int32_t channels_ = 0, width_ = 0, height_ = 0;
     std::unique_ptr<Scratch> scratch_;
 };

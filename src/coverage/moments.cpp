@@ -53,16 +53,16 @@ Status PolygonMoments::reset(std::vector<float> samples, std::int32_t channels, 
     width_ = width;
     height_ = height;
     if (!scratch_) scratch_.reset(new Scratch);
-    const std::size_t row = 2 * static_cast<std::size_t>(channels) * (static_cast<std::size_t>(width) + 1);
+    const std::size_t step = 2 * static_cast<std::size_t>(channels);  // doubles per prefix position
+    const std::size_t row = step * (static_cast<std::size_t>(width) + 1);
     prefix_.assign(row * static_cast<std::size_t>(height), 0.0);
     for (std::int32_t y = 0; y < height; ++y) {
         for (std::int32_t c = 0; c < channels; ++c) {
-            double* s1 = &prefix_[y * row + 2 * c * (width + 1)];
-            double* s2 = s1 + width + 1;
-            for (std::int32_t x = 0; x < width; ++x) {
+            double* s = &prefix_[y * row + 2 * static_cast<std::size_t>(c)];  // ΣI at s[0], ΣI² at s[1]
+            for (std::int32_t x = 0; x < width; ++x, s += step) {
                 const double v = samples_[(static_cast<std::size_t>(y) * width + x) * channels + c];
-                s1[x + 1] = s1[x] + v;
-                s2[x + 1] = s2[x] + v * v;
+                s[step] = s[0] + v;
+                s[step + 1] = s[1] + v * v;
             }
         }
     }
@@ -71,13 +71,14 @@ Status PolygonMoments::reset(std::vector<float> samples, std::int32_t channels, 
 
 void PolygonMoments::add_row_run(std::int32_t y, std::int32_t x0, std::int32_t x1, double weight,
                                  double* m) const {
-    const std::size_t row = 2 * static_cast<std::size_t>(channels_) * (static_cast<std::size_t>(width_) + 1);
+    const std::size_t step = 2 * static_cast<std::size_t>(channels_);
+    const std::size_t row = step * (static_cast<std::size_t>(width_) + 1);
+    const double* s0 = &prefix_[y * row + step * static_cast<std::size_t>(x0)];
+    const double* s1 = &prefix_[y * row + step * static_cast<std::size_t>(x1)];
     m[0] += weight * (x1 - x0);
     for (std::int32_t c = 0; c < channels_; ++c) {
-        const double* s1 = &prefix_[y * row + 2 * c * (width_ + 1)];
-        const double* s2 = s1 + width_ + 1;
-        m[1 + c] += weight * (s1[x1] - s1[x0]);
-        m[1 + channels_ + c] += weight * (s2[x1] - s2[x0]);
+        m[1 + c] += weight * (s1[2 * c] - s0[2 * c]);
+        m[1 + channels_ + c] += weight * (s1[2 * c + 1] - s0[2 * c + 1]);
     }
 }
 
