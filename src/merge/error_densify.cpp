@@ -36,33 +36,31 @@ struct CellOrder {  // largest SSE first, then top-left, then larger
     }
 };
 
-// Channel 0 of every pixel as ImageView::at gives it, row-major: the SAT and the gradient search
-// read each sample several times, a plain array keeps that cheap.
-std::vector<double> channel0(const ImageView& gray) {
-    const std::int32_t w = gray.width, h = gray.height;
-    std::vector<double> v(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-    for (std::int32_t y = 0; y < h; ++y) {
-        double* out = &v[static_cast<std::size_t>(y) * w];
-        if (gray.type == SampleType::u8) {
-            const std::uint8_t* row = gray.row(y);
-            for (std::int32_t x = 0; x < w; ++x) out[x] = row[static_cast<std::size_t>(x) * gray.channels];
-        } else {
-            for (std::int32_t x = 0; x < w; ++x) out[x] = gray.at(x, y, 0);
-        }
+// Channel 0 of a pixel as ImageView::at gives it, read from the image itself (8-bit rows
+// directly). A copy of the image as doubles would be 8 bytes a pixel, tens of MB for a large
+// photo, and first touches of fresh memory (page faults) cost more than the reads they save.
+class GraySamples {
+public:
+    explicit GraySamples(const ImageView& gray) : gray_(gray) {}
+    double operator()(std::int32_t x, std::int32_t y) const {
+        if (gray_.type == SampleType::u8) return gray_.row(y)[static_cast<std::size_t>(x) * gray_.channels];
+        return gray_.at(x, y, 0);
     }
-    return v;
-}
+
+private:
+    const ImageView& gray_;
+};
 
 class Sat {
 public:
-    Sat(const std::vector<double>& gray, std::int32_t w, std::int32_t h, SampleType type) : w_(w), h_(h) {
+    Sat(const GraySamples& gray, std::int32_t w, std::int32_t h, SampleType type) : w_(w), h_(h) {
         const std::size_t stride = static_cast<std::size_t>(w_) + 1;
         s1_.assign(stride * (static_cast<std::size_t>(h_) + 1), 0.0);
-        s2_ = s1_;
+        s2_.assign(s1_.size(), 0.0);
         for (std::int32_t y = 0; y < h_; ++y) {
             double r1 = 0.0, r2 = 0.0;
             for (std::int32_t x = 0; x < w_; ++x) {
-                const double v = gray[static_cast<std::size_t>(y) * w_ + x] * scale(type);
+                const double v = gray(x, y) * scale(type);
                 r1 += v;
                 r2 += v * v;
                 const std::size_t i = (static_cast<std::size_t>(y) + 1) * stride + x + 1;
@@ -175,12 +173,12 @@ std::vector<Cell> quadtree_leaves(const Sat& sat, std::int32_t w, std::int32_t h
 // in the middle half of the cell: a point on the edge that makes the cell's error lets the
 // merge's edges follow that edge. The middle half keeps points of neighbouring leaves at least a
 // quarter cell apart.
-Vec2 leaf_point(const Cell& c, const std::vector<double>& samples, std::int32_t w, std::int32_t h) {
+Vec2 leaf_point(const Cell& c, const GraySamples& samples, std::int32_t w, std::int32_t h) {
     double cx = 0.5 * (c.x + std::min(w, c.x + c.size));
     double cy = 0.5 * (c.y + std::min(h, c.y + c.size));
     if (c.size >= 4 && c.sse > 0) {
         const auto value = [&](std::int32_t x, std::int32_t y) {
-            return samples[static_cast<std::size_t>(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)];
+            return samples(std::clamp(x, 0, w - 1), std::clamp(y, 0, h - 1));
         };
         double best = 0.0;
         const std::int32_t q = c.size / 4;
@@ -208,7 +206,7 @@ Status error_steiner_points(const ImageView& gray, const Pslg& graph, std::size_
     const std::int32_t w = gray.width, h = gray.height;
     if (count == 0) return Status::success();
     count = std::min<std::size_t>(count, static_cast<std::size_t>(w) * h / 4 + 1);
-    const std::vector<double> samples = channel0(gray);
+    const GraySamples samples(gray);
     const Sat sat(samples, w, h, gray.type);
     const std::int32_t min_cell = static_cast<std::int32_t>(std::ceil(options.min_cell_px));
     const std::vector<Cell> leaves = quadtree_leaves(sat, w, h, count, min_cell);
