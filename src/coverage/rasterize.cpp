@@ -31,13 +31,20 @@ namespace {
 
 double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
-// floor and ceil of a local coordinate (>= 0 after the translation, below 2^31): the
-// truncating conversion is floor there, exactly. std::floor and std::ceil compile to a dozen
-// instructions each without SSE4.1, and book_row_piece needs two per piece.
-double floor_local(double v) { return static_cast<double>(static_cast<std::int64_t>(v)); }
+// std::floor and std::ceil, exactly, for every input: a positive value below 2^62 (every local
+// coordinate of a polygon inside the image) takes the truncating conversion, which is floor
+// there; anything else (zero, negative, huge, NaN) goes to the library. std::floor and std::ceil
+// compile to a dozen instructions each without SSE4.1, and book_row_piece needs two per piece.
+double floor_local(double v) {
+    if (v > 0 && v < 0x1p62) return static_cast<double>(static_cast<std::int64_t>(v));
+    return std::floor(v);
+}
 double ceil_local(double v) {
-    const double t = floor_local(v);
-    return t < v ? t + 1.0 : t;
+    if (v > 0 && v < 0x1p62) {
+        const double t = static_cast<double>(static_cast<std::int64_t>(v));
+        return t < v ? t + 1.0 : t;
+    }
+    return std::ceil(v);
 }
 
 // The appenders below write each field in place. `v.push_back({a, b, c})` builds the struct in a
