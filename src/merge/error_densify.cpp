@@ -51,39 +51,25 @@ private:
     const ImageView& gray_;
 };
 
-// Summed-area tables of I and I², kept only at the corners the quadtree asks for: the multiples
-// of `spacing` (its smallest cell size, a power of two that divides every cell's position and
-// size) and the far edges w and h. Each kept entry is built by the very additions of a full
-// table (a row's sum left to right, added to its column's running sum row by row), so the
-// values are the same; a full table would be 16 bytes a pixel, tens of MB of fresh pages for a
-// large photo, this one a spacing² share of that.
 class Sat {
 public:
-    Sat(const GraySamples& gray, std::int32_t w, std::int32_t h, SampleType type, std::int32_t spacing)
-        : w_(w), h_(h), g_(spacing), nx_(static_cast<std::size_t>(w / spacing) + 2),
-          ny_(static_cast<std::size_t>(h / spacing) + 2) {
-        s1_.assign(nx_ * ny_, 0.0);
+    Sat(const GraySamples& gray, std::int32_t w, std::int32_t h, SampleType type) : w_(w), h_(h) {
+        const std::size_t stride = static_cast<std::size_t>(w_) + 1;
+        s1_.assign(stride * (static_cast<std::size_t>(h_) + 1), 0.0);
         s2_.assign(s1_.size(), 0.0);
-        std::vector<double> col1(nx_, 0.0), col2(nx_, 0.0);  // the running sums of the kept columns
         for (std::int32_t y = 0; y < h_; ++y) {
             double r1 = 0.0, r2 = 0.0;
             for (std::int32_t x = 0; x < w_; ++x) {
                 const double v = gray(x, y) * scale(type);
                 r1 += v;
                 r2 += v * v;
-                if (!kept(x + 1, w_)) continue;
-                const std::size_t i = col(x + 1);
-                col1[i] += r1;
-                col2[i] += r2;
+                const std::size_t i = (static_cast<std::size_t>(y) + 1) * stride + x + 1;
+                s1_[i] = s1_[i - stride] + r1;
+                s2_[i] = s2_[i - stride] + r2;
             }
-            if (!kept(y + 1, h_)) continue;
-            const std::size_t j = row(y + 1) * nx_;
-            std::copy(col1.begin(), col1.end(), s1_.begin() + static_cast<std::ptrdiff_t>(j));
-            std::copy(col2.begin(), col2.end(), s2_.begin() + static_cast<std::ptrdiff_t>(j));
         }
     }
-    /// SSE of the pixels [x0, x1) x [y0, y1) around their mean; every bound a multiple of the
-    /// spacing or the far edge.
+    /// SSE of the pixels [x0, x1) x [y0, y1) around their mean.
     double sse(std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1) const {
         const double n = static_cast<double>(x1 - x0) * (y1 - y0);
         if (n <= 0) return 0.0;
@@ -93,18 +79,12 @@ public:
 
 private:
     static double scale(SampleType t) { return t == SampleType::u16 ? 1.0 / 257.0 : 1.0; }
-    bool kept(std::int32_t v, std::int32_t edge) const { return v % g_ == 0 || v == edge; }
-    // A kept column's or row's slot; the far edge has the last one (also when it is a multiple
-    // of the spacing).
-    std::size_t col(std::int32_t x) const { return x == w_ ? nx_ - 1 : static_cast<std::size_t>(x / g_); }
-    std::size_t row(std::int32_t y) const { return y == h_ ? ny_ - 1 : static_cast<std::size_t>(y / g_); }
     double box(const std::vector<double>& s, std::int32_t x0, std::int32_t y0, std::int32_t x1,
                std::int32_t y1) const {
-        const std::size_t i0 = col(x0), i1 = col(x1), j0 = row(y0) * nx_, j1 = row(y1) * nx_;
-        return s[j1 + i1] - s[j0 + i1] - s[j1 + i0] + s[j0 + i0];
+        const std::size_t stride = static_cast<std::size_t>(w_) + 1;
+        return s[y1 * stride + x1] - s[y0 * stride + x1] - s[y1 * stride + x0] + s[y0 * stride + x0];
     }
-    std::int32_t w_, h_, g_;
-    std::size_t nx_, ny_;
+    std::int32_t w_, h_;
     std::vector<double> s1_, s2_;
 };
 
@@ -147,27 +127,15 @@ std::vector<std::uint8_t> graph_mask(const Pslg& graph, std::int32_t w, std::int
     return mask;
 }
 
-// Root cells: the largest power of two that still gives about count / 4 roots, so the splitting
-// has room to follow the error.
-std::int32_t root_cell_size(std::int32_t w, std::int32_t h, std::size_t count) {
-    const double area = static_cast<double>(w) * h;
-    std::int32_t root = 1;
-    while (root < std::max(w, h) && area / (4.0 * root * root) > static_cast<double>(count) / 4.0) root *= 2;
-    return root;
-}
-
-// The smallest cell the quadtree can make: a cell of size >= 2·min_cell splits into halves
-// (quadtree_leaves), so every cell's position and size are multiples of this power of two.
-std::int32_t smallest_cell_size(std::int32_t root, std::int32_t min_cell) {
-    std::int32_t size = root;
-    while (size >= 2 * min_cell) size /= 2;
-    return size;
-}
-
 // The quadtree's leaves, top-left first: the leaf of the largest SSE is split into four until
 // there are count leaves or none is larger than min_cell.
 std::vector<Cell> quadtree_leaves(const Sat& sat, std::int32_t w, std::int32_t h, std::size_t count,
-                                  std::int32_t root, std::int32_t min_cell) {
+                                  std::int32_t min_cell) {
+    // Root cells: the largest power of two that still gives about count / 4 roots, so the
+    // splitting has room to follow the error.
+    const double area = static_cast<double>(w) * h;
+    std::int32_t root = 1;
+    while (root < std::max(w, h) && area / (4.0 * root * root) > static_cast<double>(count) / 4.0) root *= 2;
     std::priority_queue<Cell, std::vector<Cell>, CellOrder> open;
     std::vector<Cell> leaves;
     const auto add = [&](std::int32_t x, std::int32_t y, std::int32_t size) {
@@ -239,10 +207,9 @@ Status error_steiner_points(const ImageView& gray, const Pslg& graph, std::size_
     if (count == 0) return Status::success();
     count = std::min<std::size_t>(count, static_cast<std::size_t>(w) * h / 4 + 1);
     const GraySamples samples(gray);
+    const Sat sat(samples, w, h, gray.type);
     const std::int32_t min_cell = static_cast<std::int32_t>(std::ceil(options.min_cell_px));
-    const std::int32_t root = root_cell_size(w, h, count);
-    const Sat sat(samples, w, h, gray.type, smallest_cell_size(root, min_cell));
-    const std::vector<Cell> leaves = quadtree_leaves(sat, w, h, count, root, min_cell);
+    const std::vector<Cell> leaves = quadtree_leaves(sat, w, h, count, min_cell);
     const std::vector<std::uint8_t> mask = graph_mask(graph, w, h, options.graph_clearance_px);
     const double clearance = options.graph_clearance_px;
     for (const Cell& c : leaves) {
