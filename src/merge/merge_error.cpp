@@ -32,18 +32,20 @@
 
 namespace ccm::merge_detail {
 
-void Merger::init_error(const std::vector<double>& triangle_moments, PolygonMoments& raster) {
+void Merger::init_error(std::vector<double> triangle_moments, PolygonMoments& raster) {
     error_mode_ = true;
     raster_ = &raster;
     channels_ = raster.channels();
     stride_ = raster.stride();
     const std::size_t nt = origin_.size() / 3;
-    region_m_ = triangle_moments;
+    region_m_ = std::move(triangle_moments);
     region_parent_.resize(nt);
     for (std::uint32_t t = 0; t < nt; ++t) region_parent_[t] = t;
     hregion_.resize(origin_.size());
     for (std::uint32_t h = 0; h < origin_.size(); ++h) hregion_[h] = h / 3;
     scratch_m_.assign(stride_, 0.0);
+    cost_queued_.assign(origin_.size(), 0);
+    queued_cost_.assign(origin_.size(), 0.0);
 }
 
 std::uint32_t Merger::region_of(std::uint32_t h) {
@@ -81,8 +83,18 @@ double Merger::merge_cost(std::uint32_t h, double* cost_nrms) {
 void Merger::push_cost(std::uint32_t h) {
     if (!mergeable_edge(h)) return;
     const std::uint32_t e = std::min(h, twin_[h]);
+    const double cost = merge_cost(e, nullptr);
+    // A merge pushes many edges again at an unchanged cost (the faces of its cuts are pushed and
+    // then the merged face, which holds them; the faces around a moved vertex). The entry
+    // already queued then has the very key (cost, edge) the new one would have, so it stays the
+    // valid one: the valid entries, and with them the order of the merges, are the same, the
+    // heap only holds fewer stale entries.
+    if (cost_queued_[e] && queued_cost_[e] == cost) return;
     stamp_[e] = ++stamp_counter_;
-    cost_heap_.push({merge_cost(e, nullptr), e, stamp_[e]});
+    cost_queued_[e] = 1;
+    queued_cost_[e] = cost;
+    cost_heap_.push_back({cost, e, stamp_[e]});
+    std::push_heap(cost_heap_.begin(), cost_heap_.end(), CostOrder());
 }
 
 void Merger::push_cost_face(std::uint32_t h) {
@@ -122,15 +134,18 @@ void Merger::apply_cuts() {
 
 std::size_t Merger::pass_cost(std::size_t target, bool perturb_pass, double max_cost_nrms,
                               std::size_t& refused_by_cost) {
-    while (!cost_heap_.empty()) cost_heap_.pop();
+    cost_heap_.clear();
+    cost_queued_.assign(origin_.size(), 0);
     for (std::uint32_t h = 0; h < origin_.size(); ++h) {
         if (alive_[h] && twin_[h] != kNoIndex && h < twin_[h]) push_cost(h);
     }
     record_cuts_ = true;
     std::size_t merges = 0;
     while (!cost_heap_.empty() && (target == 0 || faces_ > target)) {
-        const CostEntry top = cost_heap_.top();
-        cost_heap_.pop();
+        std::pop_heap(cost_heap_.begin(), cost_heap_.end(), CostOrder());
+        const CostEntry top = cost_heap_.back();
+        cost_heap_.pop_back();
+        if (stamp_[top.edge] == top.stamp) cost_queued_[top.edge] = 0;  // the valid entry left
         if (!alive_[top.edge] || stamp_[top.edge] != top.stamp) continue;
         if (target == 0) {
             double cost_nrms = 0.0;
@@ -408,7 +423,7 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
     if (!st) return st;
     std::vector<double> moments;
     triangle_moments(mesh, raster, moments);
-    merger.init_error(moments, raster);
+    merger.init_error(std::move(moments), raster);
 
     const bool perturb = merge_options.perturb && merge_options.perturb_distance_px > 0;
     ErrorMergeRun run{merger, raster, image, merge_options, options, perturb, error_report};
