@@ -1,6 +1,7 @@
 // tests/test_polygon_moments.cpp — PolygonMoments (ccm/coverage.hpp, src/coverage/moments.cpp)
 // sums the coverage rasteriser's cells and runs (rasterize_polygon, coverage_internal.hpp) with
-// per-row prefix sums, clipped to the image, with a loop of its own for gray; its moments must be
+// per-row prefix sums, clipped to the image (coverage_internal.hpp's clip_to_rect when a polygon
+// reaches outside), with a loop of its own for gray; its moments must be
 // the very bits of a plain sum of those cells and runs in the same order: runs first, then cells. Checked on seeded random triangles, thin
 // slivers, convex and non-convex polygons (coordinates free, or on pixel lines, halves and
 // quarters), both orientations, partly outside the image, gray and RGB.
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 using namespace ccm;
@@ -47,7 +49,15 @@ struct ReferenceMoments {
         }
     }
 
-    void add(const std::vector<Vec2>& pts, double* m) const {
+    // The polygon as PolygonMoments rasterises it: clipped to the image when it reaches outside
+    // (`clip` false: as given, for the values the clipping must keep).
+    void add(std::vector<Vec2> pts, double* m, bool clip = true) const {
+        if (clip && !raster::inside_rect(pts.data(), pts.size(), kW, kH)) {
+            std::vector<Vec2> clipped, tmp;
+            raster::clip_to_rect(pts.data(), pts.size(), kW, kH, clipped, tmp);
+            pts.swap(clipped);
+            if (pts.size() < 3) return;
+        }
         const double sign = twice_signed_area(pts.data(), pts.size()) < 0 ? -1.0 : 1.0;
         raster::Scratch scratch;
         std::vector<raster::Cell> cells;
@@ -100,6 +110,21 @@ std::vector<Vec2> random_polygon(SplitMix64& rng, int kind, double snap) {
     return ccm::testing::random_star_polygon(rng, c, 0.5, 12.0, n, kind == 2, snap);
 }
 
+// No two edges that do not share a corner cross or touch (a plain test, enough to pick the
+// random polygons whose signed area means something).
+bool is_simple(const std::vector<Vec2>& p) {
+    const std::size_t n = p.size();
+    const auto side = [](Vec2 a, Vec2 b, Vec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); };
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t j = i + 1; j < n; ++j) {
+            if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a corner
+            const Vec2 a = p[i], b = p[(i + 1) % n], c = p[j], d = p[(j + 1) % n];
+            if (side(a, b, c) * side(a, b, d) <= 0 && side(c, d, a) * side(c, d, b) <= 0) return false;
+        }
+    }
+    return true;
+}
+
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
@@ -116,7 +141,7 @@ TEST_CASE("PolygonMoments gives rasterize_polygon's moments bit for bit", "[cove
         PolygonMoments moments;
         REQUIRE(moments.reset(samples, channels, kW, kH));
         const double snaps[] = {0.0, 1.0, 0.5, 0.25};
-        int differing = 0, tested = 0;
+        int differing = 0, tested = 0, compared = 0;
         for (int i = 0; i < 4000; ++i) {
             std::vector<Vec2> poly = random_polygon(rng, i % 4, snaps[(i / 4) % 4]);
             if (i % 8 >= 4) std::reverse(poly.begin(), poly.end());
@@ -127,9 +152,43 @@ TEST_CASE("PolygonMoments gives rasterize_polygon's moments bit for bit", "[cove
             moments.add(poly.data(), poly.size(), got.data());
             ++tested;
             if (!same_bits(want, got)) ++differing;
+            // Clipping keeps the values: the unclipped polygon's cells outside count for nothing.
+            // Only for simple polygons (add's precondition); some random stars cross themselves.
+            if (!is_simple(poly)) continue;
+            std::vector<double> unclipped(moments.stride(), 0.0);
+            unclipped[0] = 1.0 / 3.0;
+            ref.add(poly, unclipped.data(), false);
+            ++compared;
+            for (std::size_t k = 0; k < got.size(); ++k)
+                CHECK(got[k] == Approx(unclipped[k]).epsilon(1e-9).margin(1e-9 * (1.0 + std::fabs(unclipped[k]))));
         }
         CHECK(tested == 4000);
         CHECK(differing == 0);
+        CHECK(compared > 3000);  // most of them: every triangle and most stars
+    }
+}
+
+TEST_CASE("PolygonMoments: far, infinite and NaN points end at once", "[coverage]") {
+    // Such points used to loop for ever (NaN or infinite coordinates) or for hours (an edge
+    // 1e9 pixels long crosses as many cells). Now far polygons are clipped to the image first,
+    // and points polygon_pixel_areas refuses add nothing.
+    std::vector<float> samples(static_cast<std::size_t>(kW) * kH, 2.0f);
+    PolygonMoments moments;
+    REQUIRE(moments.reset(samples, 1, kW, kH));
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+    for (const double far : {1e9, -1e9, 2e9, 1e20, 1e300, inf, -inf, nan}) {
+        INFO(far);
+        const std::vector<Vec2> poly = {{1, 1}, {far, 2}, {3, 20}};
+        std::vector<double> m(moments.stride(), 0.0);
+        moments.add(poly.data(), poly.size(), m.data());
+        std::vector<PixelArea> areas;
+        const bool usable = polygon_pixel_areas(poly, kW, kH, areas).ok();
+        CHECK(usable == (std::fabs(far) <= 1e9));  // the same points refused by both
+        double area = 0.0;
+        for (const PixelArea& a : areas) area += a.area;
+        CHECK(m[0] == Approx(area).margin(1e-9));  // nothing when refused, the clipped area else
+        CHECK(m[1] == Approx(2.0 * area).margin(1e-9));
+        if (usable) CHECK(area > 1.0);
     }
 }
 

@@ -153,9 +153,10 @@ public:
     std::int32_t channels() const { return channels_; }
     /// Values per moment record: Σa, then Σa·I_c for every channel, then Σa·I_c².
     std::size_t stride() const { return 1 + 2 * static_cast<std::size_t>(channels_); }
-    /// Adds the moments of the simple polygon pts[0..n-1] (either orientation; finite points of
-    /// magnitude < 2^30; parts outside the image count for nothing) to m[0 .. stride()). Fewer
-    /// than 3 points, or an empty object, add nothing.
+    /// Adds the moments of the simple polygon pts[0..n-1] (either orientation; parts outside the
+    /// image count for nothing) to m[0 .. stride()). Fewer than 3 points, a point that is not
+    /// finite or farther than 1e9 from the origin in x or y (polygon_pixel_areas refuses the same),
+    /// or an empty object, add nothing.
     void add(const Vec2* pts, std::size_t n, double* m);
     /// Adds weight × the moments of the whole pixels x0 .. x1-1 of row y (each pixel counted
     /// with area 1) to m[0 .. stride()), from the per-row prefix sums: O(channels), whatever the

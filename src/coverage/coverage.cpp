@@ -363,31 +363,10 @@ Status polygon_pixel_areas(const std::vector<Vec2>& polygon, std::int32_t width,
                            std::int32_t height, std::vector<PixelArea>& out) {
     if (polygon.size() < 3) return bad("polygon_pixel_areas: fewer than 3 points");
     if (width <= 0 || height <= 0) return bad("polygon_pixel_areas: empty image");
-    for (const Vec2& p : polygon)
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::fabs(p.x) > 1e9 || std::fabs(p.y) > 1e9)
-            return bad("polygon_pixel_areas: a point is NaN, infinite or absurdly far away");
-    // Clip to the image rectangle (Sutherland–Hodgman; the window is convex, so the result has
-    // the right area inside every pixel even for a non-convex subject).
-    std::vector<Vec2> a = polygon, b;
-    auto clip = [&](auto inside, auto cut) {
-        b.clear();
-        for (std::size_t i = 0; i < a.size(); ++i) {
-            const Vec2 p = a[i], q = a[(i + 1) % a.size()];
-            const bool ip = inside(p), iq = inside(q);
-            if (ip) b.push_back(p);
-            if (ip != iq) b.push_back(cut(p, q));
-        }
-        a.swap(b);
-    };
-    const double w = width, h = height;
-    clip([](Vec2 p) { return p.x >= 0; },
-         [](Vec2 p, Vec2 q) { return Vec2{0.0, p.y + (0 - p.x) * (q.y - p.y) / (q.x - p.x)}; });
-    clip([w](Vec2 p) { return p.x <= w; },
-         [w](Vec2 p, Vec2 q) { return Vec2{w, p.y + (w - p.x) * (q.y - p.y) / (q.x - p.x)}; });
-    clip([](Vec2 p) { return p.y >= 0; },
-         [](Vec2 p, Vec2 q) { return Vec2{p.x + (0 - p.y) * (q.x - p.x) / (q.y - p.y), 0.0}; });
-    clip([h](Vec2 p) { return p.y <= h; },
-         [h](Vec2 p, Vec2 q) { return Vec2{p.x + (h - p.y) * (q.x - p.x) / (q.y - p.y), h}; });
+    if (!raster::points_usable(polygon.data(), polygon.size()))
+        return bad("polygon_pixel_areas: a point is NaN, infinite or absurdly far away");
+    std::vector<Vec2> a, tmp;
+    raster::clip_to_rect(polygon.data(), polygon.size(), width, height, a, tmp);
     if (a.size() < 3) return Status::success();
     const double sign = twice_signed_area(a) < 0 ? -1.0 : 1.0;
     raster::Scratch scratch;

@@ -69,4 +69,21 @@ inline constexpr double kNegligibleArea = 1e-14;
 void rasterize_polygon(const Vec2* pts, std::size_t n, Scratch& scratch, std::vector<Cell>& cells,
                        std::vector<Run>& runs);
 
+/// Farther than this from the origin, a point is refused by the callers of rasterize_polygon
+/// (polygon_pixel_areas, PolygonMoments::add): beyond any image ccm takes, and far enough that
+/// clipping's intersections and the rasteriser's pixel indices stay exact in scale.
+inline constexpr double kFarthestPoint = 1e9;
+
+/// Every point finite and within kFarthestPoint in both coordinates.
+bool points_usable(const Vec2* pts, std::size_t n);
+
+/// Every point inside [0, w] x [0, h].
+bool inside_rect(const Vec2* pts, std::size_t n, double w, double h);
+
+/// The part of the polygon pts[0..n-1] inside [0, w] x [0, h] into `out` (fewer than 3 points
+/// when nothing is left), by Sutherland–Hodgman: the window is convex, so the result has the
+/// right area inside every pixel even for a non-convex polygon. `tmp` is scratch.
+void clip_to_rect(const Vec2* pts, std::size_t n, double w, double h, std::vector<Vec2>& out,
+                  std::vector<Vec2>& tmp);
+
 }  // namespace ccm::raster

@@ -20,6 +20,7 @@ struct PolygonMoments::Scratch {
     raster::Scratch raster;
     std::vector<raster::Cell> cells;
     std::vector<raster::Run> runs;
+    std::vector<Vec2> clipped, clip_tmp;  // a polygon reaching outside the image, clipped to it
 };
 
 // The polygon's cells and runs: compute_coverage's exact rasterisation (coverage_internal.hpp).
@@ -84,6 +85,17 @@ void PolygonMoments::add_row_run(std::int32_t y, std::int32_t x0, std::int32_t x
 
 void PolygonMoments::add(const Vec2* pts, std::size_t n, double* m) {
     if (n < 3 || channels_ == 0) return;
+    // A point the rasteriser cannot take adds nothing: NaN or infinite coordinates never end
+    // its row loop, and one edge 1e9 pixels long crosses as many cells. A polygon reaching
+    // outside the image is clipped to it first, so it costs its perimeter inside; one inside
+    // (every face of a mesh) is rasterised as it is, bit for bit as before.
+    if (!raster::points_usable(pts, n)) return;
+    if (!raster::inside_rect(pts, n, width_, height_)) {
+        raster::clip_to_rect(pts, n, width_, height_, scratch_->clipped, scratch_->clip_tmp);
+        pts = scratch_->clipped.data();
+        n = scratch_->clipped.size();
+        if (n < 3) return;
+    }
     const double sign = twice_signed_area(pts, n) < 0 ? -1.0 : 1.0;
     sweep(pts, n);
     const std::vector<raster::Cell>& cells = scratch_->cells;

@@ -272,4 +272,49 @@ void rasterize_polygon(const Vec2* pts, std::size_t n, Scratch& scratch, std::ve
     }
 }
 
+bool points_usable(const Vec2* pts, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 p = pts[i];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::fabs(p.x) > kFarthestPoint ||
+            std::fabs(p.y) > kFarthestPoint)
+            return false;
+    }
+    return true;
+}
+
+bool inside_rect(const Vec2* pts, std::size_t n, double w, double h) {
+    for (std::size_t i = 0; i < n; ++i)
+        if (!(pts[i].x >= 0 && pts[i].x <= w && pts[i].y >= 0 && pts[i].y <= h)) return false;
+    return true;
+}
+
+namespace {
+
+// One Sutherland–Hodgman step: the part of polygon `in` on the inside of one window edge.
+template <typename Inside, typename Cut>
+void clip_by_edge(const std::vector<Vec2>& in, Inside inside, Cut cut, std::vector<Vec2>& out) {
+    out.clear();
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        const Vec2 p = in[i], q = in[(i + 1) % in.size()];
+        const bool ip = inside(p), iq = inside(q);
+        if (ip) out.push_back(p);
+        if (ip != iq) out.push_back(cut(p, q));
+    }
+}
+
+}  // namespace
+
+void clip_to_rect(const Vec2* pts, std::size_t n, double w, double h, std::vector<Vec2>& out,
+                  std::vector<Vec2>& tmp) {
+    out.assign(pts, pts + n);
+    clip_by_edge(out, [](Vec2 p) { return p.x >= 0; },
+                 [](Vec2 p, Vec2 q) { return Vec2{0.0, p.y + (0 - p.x) * (q.y - p.y) / (q.x - p.x)}; }, tmp);
+    clip_by_edge(tmp, [w](Vec2 p) { return p.x <= w; },
+                 [w](Vec2 p, Vec2 q) { return Vec2{w, p.y + (w - p.x) * (q.y - p.y) / (q.x - p.x)}; }, out);
+    clip_by_edge(out, [](Vec2 p) { return p.y >= 0; },
+                 [](Vec2 p, Vec2 q) { return Vec2{p.x + (0 - p.y) * (q.x - p.x) / (q.y - p.y), 0.0}; }, tmp);
+    clip_by_edge(tmp, [h](Vec2 p) { return p.y <= h; },
+                 [h](Vec2 p, Vec2 q) { return Vec2{p.x + (h - p.y) * (q.x - p.x) / (q.y - p.y), h}; }, out);
+}
+
 }  // namespace ccm::raster
