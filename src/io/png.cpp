@@ -57,56 +57,8 @@ void split_into_idat_chunks(std::vector<std::uint8_t>& out, std::size_t at) {
     }
 }
 
-// Paeth predictor (section 9.4), in the form with the three distances written out.
-// Both choices are computed and then selected, so the compiler can vectorise the row loops.
-inline int paeth(int a, int b, int c) {
-    const int pa = std::abs(b - c), pb = std::abs(a - c), pc = std::abs(a + b - 2 * c);
-    const int b_or_c = pb <= pc ? b : c;
-    return (pa <= pb && pa <= pc) ? a : b_or_c;
-}
-
-// |v| of a filtered byte read as signed: the heuristic's score. By a sign mask, not a branch
-// (the compiler's branch here mispredicted on photos).
-inline std::uint32_t score(std::uint8_t v) {
-    const std::int32_t x = static_cast<std::int8_t>(v);
-    const std::int32_t sign = x >> 31;
-    return static_cast<std::uint32_t>((x ^ sign) - sign);
-}
-
-// The heuristic's score of all five filters of one row in a single pass (section 9.2): cost[t]
-// is the sum of |byte| of the row filtered with type t. Only the winner is then written
-// (filter_row): storing five candidate rows and copying one was a third of the filter time.
-// `up` is the previous row, zeros for the first one.
-void filter_costs(const std::uint8_t* row, const std::uint8_t* up, std::size_t n, std::size_t bpp,
-                  std::uint64_t cost[5]) {
-    std::uint64_t c0 = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0;
-    // The first pixel has no left neighbour: a = c = 0, and paeth(0, b, 0) = b.
-    const std::size_t head = bpp < n ? bpp : n;
-    for (std::size_t i = 0; i < head; ++i) {
-        const int x = row[i], b = up[i];
-        c0 += score(static_cast<std::uint8_t>(x));
-        c1 += score(static_cast<std::uint8_t>(x));
-        c2 += score(static_cast<std::uint8_t>(x - b));
-        c3 += score(static_cast<std::uint8_t>(x - (b >> 1)));
-        c4 += score(static_cast<std::uint8_t>(x - b));
-    }
-    for (std::size_t i = head; i < n; ++i) {
-        const int x = row[i], a = row[i - bpp], b = up[i], c = up[i - bpp];
-        c0 += score(static_cast<std::uint8_t>(x));
-        c1 += score(static_cast<std::uint8_t>(x - a));
-        c2 += score(static_cast<std::uint8_t>(x - b));
-        c3 += score(static_cast<std::uint8_t>(x - ((a + b) >> 1)));
-        c4 += score(static_cast<std::uint8_t>(x - paeth(a, b, c)));
-    }
-    cost[0] = c0;
-    cost[1] = c1;
-    cost[2] = c2;
-    cost[3] = c3;
-    cost[4] = c4;
-}
-
 // Paeth's prediction (section 9.4) in 16-bit arithmetic, which the compiler vectorises eight
-// bytes to a register (paeth's int form: four; 5 against 14 instructions a byte): with
+// bytes to a register (an int form: four; 5 against 14 instructions a byte): with
 // p = b - c and q = a - c, the three distances are |p|, |q| and |p + q|, all within int16.
 inline std::uint8_t paeth_residual(std::uint8_t x, std::uint8_t a8, std::uint8_t b8, std::uint8_t c8) {
     const std::int16_t a = a8, b = b8, c = c8;
@@ -131,6 +83,38 @@ inline std::uint8_t floor_mean(std::uint8_t a, std::uint8_t b) {
 inline std::uint8_t score8(std::uint8_t v) {
     const std::uint8_t negated = static_cast<std::uint8_t>(0u - v);
     return v < negated ? v : negated;
+}
+
+// The heuristic's score of all five filters of one row in a single pass (section 9.2): cost[t]
+// is the sum of |byte| of the row filtered with type t. Only the winner is then written
+// (filter_row): storing five candidate rows and copying one was a third of the filter time.
+// `up` is the previous row, zeros for the first one.
+void filter_costs(const std::uint8_t* row, const std::uint8_t* up, std::size_t n, std::size_t bpp,
+                  std::uint64_t cost[5]) {
+    std::uint64_t c0 = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0;
+    // The first pixel has no left neighbour: a = c = 0, and Paeth's prediction is then b.
+    const std::size_t head = bpp < n ? bpp : n;
+    for (std::size_t i = 0; i < head; ++i) {
+        const std::uint8_t x = row[i], b = up[i];
+        c0 += score8(x);
+        c1 += score8(x);
+        c2 += score8(static_cast<std::uint8_t>(x - b));
+        c3 += score8(static_cast<std::uint8_t>(x - (b >> 1)));
+        c4 += score8(static_cast<std::uint8_t>(x - b));
+    }
+    for (std::size_t i = head; i < n; ++i) {
+        const std::uint8_t x = row[i], a = row[i - bpp], b = up[i], c = up[i - bpp];
+        c0 += score8(x);
+        c1 += score8(static_cast<std::uint8_t>(x - a));
+        c2 += score8(static_cast<std::uint8_t>(x - b));
+        c3 += score8(static_cast<std::uint8_t>(x - floor_mean(a, b)));
+        c4 += score8(paeth_residual(x, a, b, c));
+    }
+    cost[0] = c0;
+    cost[1] = c1;
+    cost[2] = c2;
+    cost[3] = c3;
+    cost[4] = c4;
 }
 
 // Bytes of the sampled pixels gathered with their neighbours a (left), b (up), c (up-left),
