@@ -706,12 +706,14 @@ public:
         const bool far = p >= 0x10000u;
         const bool agree0 = load32(cur - (far ? d0 : std::min(d0, p))) == v;
         const bool agree1 = load32(cur - (far ? d1 : std::min(d1, p))) == v;
-        const bool agree2 = load32(cur - (far ? row_ : std::min(row_, p))) == v;
+        // Without a row candidate (row_ == 0) the load would compare p with itself: `&`, not a
+        // branch, keeps it out of the early return.
+        const bool agree2 = (row_ != 0) & (load32(cur - (far ? row_ : std::min(row_, p))) == v);
         if (!(agree0 | agree1 | agree2)) return;
         const int max_len = static_cast<int>(std::min<std::size_t>(kMaxMatch, size_ - p));
         if (agree0 && in_window(d0) && d0 <= p) extend(cur, d0, max_len, len, dist);
         if (agree1 && in_window(d1) && d1 <= p) extend(cur, d1, max_len, len, dist);
-        if (agree2 && row_ != 0 && p >= row_) extend(cur, row_, max_len, len, dist);
+        if (agree2 && p >= row_) extend(cur, row_, max_len, len, dist);
     }
 
 private:
