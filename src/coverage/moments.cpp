@@ -85,12 +85,13 @@ void PolygonMoments::add_row_run(std::int32_t y, std::int32_t x0, std::int32_t x
 
 void PolygonMoments::add(const Vec2* pts, std::size_t n, double* m) {
     if (n < 3 || channels_ == 0) return;
-    // A point the rasteriser cannot take adds nothing: NaN or infinite coordinates never end
-    // its row loop, and one edge 1e9 pixels long crosses as many cells. A polygon reaching
-    // outside the image is clipped to it first, so it costs its perimeter inside; one inside
-    // (every face of a mesh) is rasterised as it is, bit for bit as before.
-    if (!raster::points_usable(pts, n)) return;
+    // A polygon inside the image (every face of a mesh) is rasterised as it is; its points are
+    // finite, so one pass over them decides. Outside it, a point the rasteriser cannot take adds
+    // nothing (NaN or infinite coordinates never end its row loop, and one edge 1e9 pixels long
+    // crosses as many cells), and the rest is clipped to the image first, so that it costs its
+    // perimeter inside.
     if (!raster::inside_rect(pts, n, width_, height_)) {
+        if (!raster::points_usable(pts, n)) return;
         raster::clip_to_rect(pts, n, width_, height_, scratch_->clipped, scratch_->clip_tmp);
         pts = scratch_->clipped.data();
         n = scratch_->clipped.size();
