@@ -11,6 +11,7 @@
 #include "catch2/catch.hpp"
 
 #include "ccm/coverage.hpp"
+#include "ccm/predicates.hpp"
 #include "coverage/coverage_internal.hpp"
 #include "support/polygon_meshes.hpp"
 
@@ -110,16 +111,15 @@ std::vector<Vec2> random_polygon(SplitMix64& rng, int kind, double snap) {
     return ccm::testing::random_star_polygon(rng, c, 0.5, 12.0, n, kind == 2, snap);
 }
 
-// No two edges that do not share a corner cross or touch (a plain test, enough to pick the
-// random polygons whose signed area means something).
+// No two edges that do not share a corner cross or touch (orient2d's exact signs), to pick the
+// random polygons whose signed area means something.
 bool is_simple(const std::vector<Vec2>& p) {
     const std::size_t n = p.size();
-    const auto side = [](Vec2 a, Vec2 b, Vec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); };
     for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t j = i + 1; j < n; ++j) {
             if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a corner
             const Vec2 a = p[i], b = p[(i + 1) % n], c = p[j], d = p[(j + 1) % n];
-            if (side(a, b, c) * side(a, b, d) <= 0 && side(c, d, a) * side(c, d, b) <= 0) return false;
+            if (orient2d(a, b, c) * orient2d(a, b, d) <= 0 && orient2d(c, d, a) * orient2d(c, d, b) <= 0) return false;
         }
     }
     return true;
