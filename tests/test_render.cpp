@@ -4,10 +4,12 @@
 #include "catch2/catch.hpp"
 
 #include "ccm/render.hpp"
+#include "render/to_byte.hpp"
 #include "support/polygon_meshes.hpp"
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 using namespace ccm;
 using ccm::testing::GridFaces;
@@ -25,6 +27,37 @@ std::size_t count_of(const std::string& s, const std::string& what) {
 }
 
 }  // namespace
+
+TEST_CASE("render: to_byte is lround clamped to 0..255, at every half-integer and between", "[render]") {
+    using render_detail::to_byte;
+    const auto reference = [](double v) -> int {
+        if (!(v > 0)) return 0;
+        if (v >= 255) return 255;
+        return static_cast<int>(std::lround(v));
+    };
+    // Every half-integer and every integer of the range and beyond, and the 4 doubles on each
+    // side of them: where truncating v + 0.5 could go wrong.
+    std::size_t checked = 0;
+    for (int k = -4; k <= 2 * 257; ++k) {
+        double v = k / 2.0;
+        for (int i = 0; i < 4; ++i) v = std::nextafter(v, -1e9);
+        for (int i = 0; i < 9; ++i, v = std::nextafter(v, 1e9)) {
+            CHECK(static_cast<int>(to_byte(v)) == reference(v));
+            ++checked;
+        }
+    }
+    CHECK(checked == 519 * 9);
+    CHECK(to_byte(0.49999999999999994) == 0);  // v + 0.5 rounds up to 1 here
+    CHECK(to_byte(std::numeric_limits<double>::quiet_NaN()) == 0);
+    CHECK(to_byte(-std::numeric_limits<double>::infinity()) == 0);
+    CHECK(to_byte(std::numeric_limits<double>::infinity()) == 255);
+    std::mt19937_64 rng(20261222);
+    std::uniform_real_distribution<double> any(-2.0, 258.0);
+    for (int i = 0; i < 100000; ++i) {
+        const double v = any(rng);
+        REQUIRE(static_cast<int>(to_byte(v)) == reference(v));
+    }
+}
 
 TEST_CASE("render: scaled sizes and hostile scales", "[render]") {
     std::int32_t w = 0, h = 0;

@@ -8,6 +8,8 @@
 
 #include "ccm/render.hpp"
 
+#include "render/to_byte.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -37,7 +39,7 @@ void draw_edge(Vec2 a, Vec2 b, double half_width, Rgb8 colour, double opacity, I
         const double alpha = opacity * std::min(1.0, std::fabs(pa.area));
         std::uint8_t* q = px + static_cast<std::size_t>(pa.pixel) * 3;
         for (int c = 0; c < 3; ++c)
-            q[c] = static_cast<std::uint8_t>(std::lround(q[c] * (1.0 - alpha) + rgb[c] * alpha));
+            q[c] = render_detail::to_byte(q[c] * (1.0 - alpha) + rgb[c] * alpha);
     }
 }
 

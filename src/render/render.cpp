@@ -12,6 +12,7 @@
 #include "ccm/render.hpp"
 
 #include "ccm/detail/parallel.hpp"
+#include "render/to_byte.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,13 +21,9 @@
 namespace ccm {
 namespace {
 
-Status bad(const std::string& m) { return Status::error(StatusCode::invalid_argument, m); }
+using render_detail::to_byte;
 
-std::uint8_t to_byte(double v) {
-    if (!(v > 0)) return 0;
-    if (v >= 255) return 255;
-    return static_cast<std::uint8_t>(std::lround(v));
-}
+Status bad(const std::string& m) { return Status::error(StatusCode::invalid_argument, m); }
 
 Status check_colors(std::size_t faces, const std::vector<double>& colors, std::int32_t channels,
                     const char* what) {
