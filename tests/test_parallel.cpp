@@ -6,13 +6,16 @@
 // SPDX-License-Identifier: MIT
 #include "catch2/catch.hpp"
 
+#include "ccm/detail/parallel.hpp"
 #include "ccm/io.hpp"
 #include "ccm/pipeline.hpp"
 #include "ccm/render.hpp"
 #include "support/rng.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -161,3 +164,29 @@ TEST_CASE("parallel: a thread count below 1 is refused", "[threads]") {
     CHECK(ccm::render_coverage(r.coverage, r.fit.colors, r.fit.channels, render, 0).code ==
           ccm::StatusCode::invalid_argument);
 }
+
+#if defined(__cpp_exceptions)
+TEST_CASE("parallel: an exception out of a worker reaches the caller after the join", "[threads]") {
+    // Running out of memory inside a stage's threads must not end the program on a worker
+    // thread (std::terminate): parallel_for rethrows it on the calling thread.
+    for (int threads : kThreadCounts) {
+        for (std::size_t thrower : {std::size_t{0}, std::size_t{5}, std::size_t{99}}) {
+            std::atomic<std::size_t> ran{0};
+            bool caught = false;
+            try {
+                ccm::detail::parallel_for(threads, 100, [&](std::size_t i, std::size_t) {
+                    if (i == thrower) throw std::bad_alloc();
+                    ++ran;
+                });
+            } catch (const std::bad_alloc&) {
+                caught = true;
+            }
+            CHECK(caught);
+            CHECK(ran.load() < 100);  // the item that threw did not count
+        }
+        std::atomic<std::size_t> ran{0};
+        ccm::detail::parallel_for(threads, 100, [&](std::size_t, std::size_t) { ++ran; });
+        CHECK(ran.load() == 100);
+    }
+}
+#endif

@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <string>
 #include <mutex>
+#include <new>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -546,7 +547,7 @@ struct Outcome {
 };
 
 // Runs one image; never prints (the caller emits the outcome).
-Outcome run_one(const std::string& path, const std::string& prefix, const RunConfig& cfg) {
+Outcome run_image(const std::string& path, const std::string& prefix, const RunConfig& cfg) {
     Outcome o;
     const auto t0 = std::chrono::steady_clock::now();
     Image img;
@@ -583,6 +584,25 @@ Outcome run_one(const std::string& path, const std::string& prefix, const RunCon
     o.ok = true;
     o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return o;
+}
+
+// run_image, where running out of memory fails this image only: its memory is released as the
+// run unwinds, and the other images of a directory still run. (Built without exceptions, a
+// failed allocation ends the program, as everywhere.)
+Outcome run_one(const std::string& path, const std::string& prefix, const RunConfig& cfg) {
+#if defined(__cpp_exceptions)
+    try {
+        return run_image(path, prefix, cfg);
+    } catch (const std::bad_alloc&) {
+        const Status st = Status::error(StatusCode::limit_exceeded, "out of memory");
+        Outcome o;
+        o.error = "ccm run: " + path + ": " + st.message + "\n";
+        if (!cfg.csv_path.empty()) o.csv_row = csv_row(path, nullptr, st);
+        return o;
+    }
+#else
+    return run_image(path, prefix, cfg);
+#endif
 }
 
 // Prints an outcome and appends its CSV row; false when the image or the CSV append failed.

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <new>
 
 namespace {
 
@@ -73,5 +74,16 @@ int main(int argc, char** argv) {
             return ccm::cli::usage_error("", std::string("unknown option '") + first + "'");
         return ccm::cli::usage_error("", std::string("unknown command '") + first + "'");
     }
+#if defined(__cpp_exceptions)
+    // Out of memory in any command: a message and the failure code instead of an abort.
+    // (`ccm run` catches it per image first, so the other images of a directory still run.)
+    try {
+        return c->run(argc - 1, argv + 1);
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "ccm %s: out of memory\n", c->name);
+        return ccm::cli::kExitFailure;
+    }
+#else
     return c->run(argc - 1, argv + 1);
+#endif
 }

@@ -10,7 +10,10 @@
 // No global state: threads are started per call and joined before it returns (a stage runs
 // for milliseconds, starting a thread costs microseconds). Works with -fno-exceptions: nothing
 // here throws (if the system cannot start a thread, std::thread terminates the program, as
-// any other failed allocation would there).
+// any other failed allocation would there). With exceptions, one that leaves fn on a worker
+// (std::bad_alloc: the library does not throw otherwise) would end the program on that thread;
+// it is kept instead, the other workers stop taking items, and it is rethrown on the calling
+// thread after the join, as if the items had run there.
 //
 // SPDX-License-Identifier: MIT
 #pragma once
@@ -18,6 +21,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <exception>
 #include <thread>
 #include <vector>
 
@@ -48,14 +52,30 @@ void parallel_for(int threads, std::size_t count, const Fn& fn) {
         return;
     }
     std::atomic<std::size_t> next{0};
+#if defined(__cpp_exceptions)
+    std::exception_ptr failure;  // the first exception out of fn, written under `failed`
+    std::atomic<bool> failed{false};
+    auto work = [&](std::size_t worker) {
+        try {
+            for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1)) fn(i, worker);
+        } catch (...) {
+            if (!failed.exchange(true)) failure = std::current_exception();
+            next.store(count);  // the others stop at their next item
+        }
+    };
+#else
     auto work = [&](std::size_t worker) {
         for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1)) fn(i, worker);
     };
+#endif
     std::vector<std::thread> pool;
     pool.reserve(workers - 1);
     for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work, t);
     work(0);
     for (std::thread& t : pool) t.join();
+#if defined(__cpp_exceptions)
+    if (failure) std::rethrow_exception(failure);
+#endif
 }
 
 }  // namespace ccm::detail
