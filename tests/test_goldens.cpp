@@ -26,10 +26,10 @@
 namespace {
 
 // The golden values of the default pipeline on examples/data/camera.png.
-constexpr std::size_t kGoldenFaces = 377;
-constexpr double kGoldenNrms = 5.9059000816142895;       // percent, gray image
+constexpr std::size_t kGoldenFaces = 373;
+constexpr double kGoldenNrms = 5.886550996095379;       // percent, gray image
 constexpr double kGoldenMinAngleDeg = 20.54133251963453;  // smallest angle over all faces
-constexpr std::uint64_t kGoldenOffHash = 0x757e88e8c13ab3f8;  // FNV-1a 64 of the OFF bytes
+constexpr std::uint64_t kGoldenOffHash = 0x1be88907b91d1229;  // FNV-1a 64 of the OFF bytes
 
 // FNV-1a, 64 bits (Fowler, Noll, Vo): xor each byte in, multiply by the FNV prime.
 std::uint64_t fnv1a64(const std::string& bytes) {

@@ -556,7 +556,7 @@ TEST_CASE("pslg: a dense soup of long segments stops at the work budget with a v
     REQUIRE(st.code == ccm::StatusCode::budget_exhausted);
     CHECK(st.message.find("not inserted") != std::string::npos);
     CHECK(rep.segments_skipped > 0);
-    CHECK(rep.work <= 200u * (3000u + 64u) + 100000u);
+    CHECK(rep.work <= 256u * (3000u + 64u) + 100000u);
     PslgReport check = ccm::validate_pslg_corner_frame(g, 400, 400, o, s);
     INFO(problems(check));
     CHECK(check.crossing_edges == 0);

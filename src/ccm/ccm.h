@@ -123,7 +123,7 @@ typedef struct ccm_options {
     double min_distance_px;     /* 3.0   epsilon: every LSD point lies within it of G; also the
                                    largest vertex move of the merge's perturbation pass       */
     double min_graph_angle_deg; /* 30.0  phi: no two edges of G meet at a smaller angle        */
-    double cut_fraction;        /* 0.7   r = cut_fraction * epsilon, in (0, 1)                 */
+    double cut_fraction;        /* 0.65  r = cut_fraction * epsilon, in (0, 1)                 */
 
     /* Triangulation, refinement and merge (Algorithm 4) */
     double min_angle_deg;        /* 20.0  no angle below it (refinement and merge), 0..60       */

@@ -49,11 +49,12 @@ struct PslgOptions {
     /// r = cut_fraction * epsilon: a part of a segment closer than r to G (other than at a
     /// clean crossing or junction) is left out. In (0, 1). The gap epsilon - r is what lets a
     /// short leftover piece be dropped (<= 2(epsilon - r) between two cuts, <= epsilon - r at a
-    /// free end) and a grazing cut be widened without breaking coverage. 0.7 is tuned on the 13
-    /// photos of tests/bench/bench_pipeline.cpp: final faces within ±15 % of the CCM authors'
-    /// program and nRMS no worse on every one (0.9 gives 2-7 % fewer faces on most, but board.jpg
-    /// then ends 22 % short of faces at a worse nRMS).
-    double cut_fraction = 0.7;
+    /// free end) and a grazing cut be widened without breaking coverage. 0.65 is set on the 13
+    /// photos of tests/bench/bench_pipeline.cpp, on their reference gray images: final faces
+    /// within ±15 % of the CCM authors' program and nRMS no worse on every one. Larger values
+    /// leave more of G out where segments crowd: board, a circuit board, ends with 1366 faces
+    /// and 16.83 % at 0.7, above the authors' 16.69 (0.9 gives 2-7 % fewer faces on most).
+    double cut_fraction = 0.65;
     /// delta: the clearance kept between a vertex and any edge not incident to it (at least
     /// delta * sin(phi), usually delta: a junction is kept >= delta / sin(angle) from the ends of
     /// the edge it is on), and between junctions on one edge; closer features are joined or cut
@@ -67,9 +68,9 @@ struct PslgOptions {
     /// aloe.jpg; the pipeline may turn it off).
     bool report_distances = true;
     /// Work budget, in neighbour-grid entries scanned (PslgReport::work): 0 = automatic,
-    /// 200 x (segments + 64). Real LSD output needs 15-30 per segment; a soup of long crossing
-    /// segments can need thousands (each one meets hundreds of edges), and the budget bounds the
-    /// time it takes. When it runs out, the remaining (shortest) segments are skipped, the
+    /// 256 x (segments + 64). Real LSD output needs 15-30 per segment; 200 lines through one
+    /// point need about 270 each; a soup of long crossing segments can need thousands (each one
+    /// meets hundreds of edges), and the budget bounds the time it takes. When it runs out, the remaining (shortest) segments are skipped, the
     /// graph is still valid, and build_pslg returns budget_exhausted.
     std::uint64_t max_work = 0;
     /// Input size bounds (max_segments is checked).

@@ -60,7 +60,7 @@ const char* const kHelpRun =
     "  --min-distance PX    Min Distance eps: graph snapping and merge perturbation (3)\n"
     "  --min-angle DEG      minimum angle of the triangulation and the faces       (20)\n"
     "  --graph-angle DEG    smallest angle between edges of G (phi)               (30)\n"
-    "  --cut-fraction F     G: parts of a segment closer than F*eps to G are left out (0.7)\n"
+    "  --cut-fraction F     G: parts of a segment closer than F*eps to G are left out (0.65)\n"
     "  --faces N[,N2,...]   stop merging at N faces (0: merge as far as possible)  (0);\n"
     "                       several counts: PREFIX-N.off/.json/.svg for each from one run,\n"
     "                       and PREFIX-curve.csv + PREFIX-curve.svg (nRMS against faces)\n"

@@ -135,7 +135,7 @@ Status build_pslg_corner_frame(const std::vector<SegmentEnds>& segments, int wid
     const std::vector<ClippedSegment> items = clip_longest_first(segments, width, height, options, report);
     Inserter ins(width, height, options, items.size());
     const std::uint64_t budget =
-        options.max_work > 0 ? options.max_work : 200u * (static_cast<std::uint64_t>(segments.size()) + 64u);
+        options.max_work > 0 ? options.max_work : 256u * (static_cast<std::uint64_t>(segments.size()) + 64u);
     for (std::size_t i = 0; i < items.size(); ++i) {
         if (ins.work() > budget) {
             report.segments_skipped = items.size() - i;
