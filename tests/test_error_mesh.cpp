@@ -10,6 +10,7 @@
 #include "ccm/merge.hpp"
 #include "ccm/pipeline.hpp"
 #include "ccm/io.hpp"
+#include "ccm/render.hpp"
 #include "support/data_paths.hpp"
 #include "support/rng.hpp"
 #include "support/run_command.hpp"
@@ -132,6 +133,19 @@ std::size_t check_vertex_optimisation(const ccm::Image& img, std::size_t count) 
     CHECK(v.ok());
     CHECK(mesh.faces == r.polygons.faces);
     CHECK(mesh.constrained_edges == r.polygons.constrained_edges);
+    // No edge became shorter than min(3/16 px, its length before) (vertex_opt.cpp,
+    // shortest_edge_at): a vertex that slid to an ulp from its neighbour made a face that a render
+    // at another scale rounded to a repeated vertex.
+    std::size_t short_edges = 0;
+    for (const auto& f : mesh.faces) {
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            const std::uint32_t a = f[i], b = f[(i + 1) % f.size()];
+            const ccm::Vec2 now = mesh.vertices[a] - mesh.vertices[b];
+            const ccm::Vec2 before = r.polygons.vertices[a] - r.polygons.vertices[b];
+            if (dot(now, now) < std::min(0.1875 * 0.1875, dot(before, before))) ++short_edges;
+        }
+    }
+    CHECK(short_edges == 0);
     REQUIRE(again.vertices.size() == mesh.vertices.size());
     for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
         CHECK(again.vertices[i].x == mesh.vertices[i].x);
@@ -351,6 +365,37 @@ TEST_CASE("error mesh: hostile counts and options", "[error_mesh]") {
         rgb.bytes[i] = static_cast<std::uint8_t>((i % 3) * 80 + ((i / 3) % 40 > 20 ? 60 : 0));
     REQUIRE(ccm::run_pipeline(rgb.view(), error_options({12}), r).ok());
     CHECK(r.nrms_rgb >= 0);
+}
+
+// A finding of this project: `ccm run chelsea.png --objective error --faces 409,818` failed
+// ("face 111 repeats vertex 0"). The vertex optimisation had slid a vertex to within an ulp of a
+// neighbour (four steps of a quarter of an edge measured once), and the render of a curve's mesh,
+// which scales the vertices by out / in, rounded the two to one point.
+TEST_CASE("error mesh: every mesh of a colour photo's curve renders, no edge an ulp long",
+          "[error_mesh][shared]") {
+    const std::string path = ccm::test_support::shared_data_dir() + "/images/chelsea.png";
+    if (ccm::test_support::skip_if_missing(path)) return;
+    ccm::Image img;
+    REQUIRE(ccm::load_image(path, img).ok());
+    ccm::PipelineOptions opt = error_options({409, 818});
+    ccm::PipelineResult r;
+    REQUIRE(ccm::run_pipeline(img.view(), opt, r).ok());
+    REQUIRE(r.curve.size() == 2);
+    for (const ccm::CurvePoint& c : r.curve) {
+        INFO("count " << c.target);
+        double shortest = std::numeric_limits<double>::infinity();
+        for (const auto& f : c.polygons.faces)
+            for (std::size_t i = 0; i < f.size(); ++i) {
+                const ccm::Vec2 d = c.polygons.vertices[f[i]] - c.polygons.vertices[f[(i + 1) % f.size()]];
+                shortest = std::min(shortest, std::sqrt(dot(d, d)));
+            }
+        CHECK(shortest >= 0.1875);
+        ccm::Image out;
+        const ccm::Status st = ccm::render_mesh(c.polygons, img.width, img.height, c.fit.colors, c.fit.channels,
+                                                img.width, img.height, ccm::RenderOptions{}, out);
+        INFO(st.message);
+        CHECK(st.ok());
+    }
 }
 
 #ifdef CCM_EXE

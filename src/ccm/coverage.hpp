@@ -153,11 +153,27 @@ public:
     std::int32_t channels() const { return channels_; }
     /// Values per moment record: Σa, then Σa·I_c for every channel, then Σa·I_c².
     std::size_t stride() const { return 1 + 2 * static_cast<std::size_t>(channels_); }
+    /// The rasteriser's buffers for add, reused across polygons. add without one uses the
+    /// object's own; threads that add at once each pass a workspace of their own (add only reads
+    /// the object then).
+    class Workspace {
+    public:
+        Workspace();
+        ~Workspace();
+        Workspace(Workspace&&) noexcept;
+        Workspace& operator=(Workspace&&) noexcept;
+
+    private:
+        friend class PolygonMoments;
+        struct Buffers;
+        std::unique_ptr<Buffers> buffers_;
+    };
     /// Adds the moments of the simple polygon pts[0..n-1] (either orientation; parts outside the
     /// image count for nothing) to m[0 .. stride()). Fewer than 3 points, a point that is not
     /// finite or farther than 1e9 from the origin in x or y (polygon_pixel_areas refuses the same),
     /// or an empty object, add nothing.
-    void add(const Vec2* pts, std::size_t n, double* m);
+    void add(const Vec2* pts, std::size_t n, double* m) { add(pts, n, m, workspace_); }
+    void add(const Vec2* pts, std::size_t n, double* m, Workspace& workspace) const;
     /// Adds weight × the moments of the whole pixels x0 .. x1-1 of row y (each pixel counted
     /// with area 1) to m[0 .. stride()), from the per-row prefix sums: O(channels), whatever the
     /// run's length. Pre: 0 <= y < height, 0 <= x0 <= x1 <= width.
@@ -166,8 +182,6 @@ public:
     float sample(std::size_t pixel, std::int32_t c) const { return samples_[pixel * channels_ + c]; }
 
 private:
-    struct Scratch;  // the rasteriser's buffers, reused across polygons
-    void sweep(const Vec2* pts, std::size_t n);  // the polygon's cells and runs into the scratch
     std::vector<float> samples_;
     // Per row and prefix position x = 0..W, per channel: the sum of I, then of I², over the
     // pixels left of x. The two sums of one position lie side by side so that a run's ends
@@ -175,7 +189,7 @@ private:
     // error objective reads it in cost order, all over the image.
     std::vector<double> prefix_;
     std::int32_t channels_ = 0, width_ = 0, height_ = 0;
-    std::unique_ptr<Scratch> scratch_;
+    Workspace workspace_;
 };
 
 }  // namespace ccm

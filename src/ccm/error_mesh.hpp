@@ -74,6 +74,10 @@ struct ErrorMeshOptions {
     /// cheapest merge of two adjacent faces is traded for the best split of another face along a
     /// chord while that lowers RE, at most once per face of the count. Ignored in threshold mode.
     bool trades = true;
+    /// Threads, >= 1, for the exact moments of the triangles and of the faces before the vertex
+    /// optimisation (polygons side by side); the result is the same, bit for bit, for every
+    /// count (docs/threads.md). run_pipeline sets it from PipelineOptions::threads.
+    int threads = 1;
 };
 
 /// What the error merge did.

@@ -76,7 +76,8 @@ struct PipelineOptions {
     /// Bounds on the input, copied into every stage's own limits.
     Limits limits;
     /// Threads for the data-parallel steps, >= 1, copied into every stage's own `threads` (LSD,
-    /// colours). The result is the same, bit for bit, for every count (docs/threads.md).
+    /// the error objective's moments, colours). The result is the same, bit for bit, for every
+    /// count (docs/threads.md).
     int threads = 1;
     /// Which faces the merge keeps: the paper's merge (default) or the error objective
     /// (ccm/error_mesh.hpp, docs/error-mesh.md: densified triangulation, cheapest merges first).

@@ -16,20 +16,17 @@
 
 namespace ccm {
 
-struct PolygonMoments::Scratch {
+struct PolygonMoments::Workspace::Buffers {
     raster::Scratch raster;
     std::vector<raster::Cell> cells;
     std::vector<raster::Run> runs;
     std::vector<Vec2> clipped, clip_tmp;  // a polygon reaching outside the image, clipped to it
 };
 
-// The polygon's cells and runs: compute_coverage's exact rasterisation (coverage_internal.hpp).
-void PolygonMoments::sweep(const Vec2* pts, std::size_t n) {
-    Scratch& sc = *scratch_;
-    sc.cells.clear();
-    sc.runs.clear();
-    raster::rasterize_polygon(pts, n, sc.raster, sc.cells, sc.runs);
-}
+PolygonMoments::Workspace::Workspace() = default;
+PolygonMoments::Workspace::~Workspace() = default;
+PolygonMoments::Workspace::Workspace(Workspace&&) noexcept = default;
+PolygonMoments::Workspace& PolygonMoments::Workspace::operator=(Workspace&&) noexcept = default;
 
 PolygonMoments::PolygonMoments() = default;
 PolygonMoments::~PolygonMoments() = default;
@@ -53,7 +50,6 @@ Status PolygonMoments::reset(std::vector<float> samples, std::int32_t channels, 
     channels_ = channels;
     width_ = width;
     height_ = height;
-    if (!scratch_) scratch_.reset(new Scratch);
     const std::size_t step = 2 * static_cast<std::size_t>(channels);  // doubles per prefix position
     const std::size_t row = step * (static_cast<std::size_t>(width) + 1);
     prefix_.assign(row * static_cast<std::size_t>(height), 0.0);
@@ -83,8 +79,10 @@ void PolygonMoments::add_row_run(std::int32_t y, std::int32_t x0, std::int32_t x
     }
 }
 
-void PolygonMoments::add(const Vec2* pts, std::size_t n, double* m) {
+void PolygonMoments::add(const Vec2* pts, std::size_t n, double* m, Workspace& workspace) const {
     if (n < 3 || channels_ == 0) return;
+    if (!workspace.buffers_) workspace.buffers_.reset(new Workspace::Buffers);  // first use, or moved from
+    Workspace::Buffers& ws = *workspace.buffers_;
     // A polygon inside the image (every face of a mesh) is rasterised as it is; its points are
     // finite, so one pass over them decides. Outside it, a point the rasteriser cannot take adds
     // nothing (NaN or infinite coordinates never end its row loop, and one edge 1e9 pixels long
@@ -92,15 +90,18 @@ void PolygonMoments::add(const Vec2* pts, std::size_t n, double* m) {
     // perimeter inside.
     if (!raster::inside_rect(pts, n, width_, height_)) {
         if (!raster::points_usable(pts, n)) return;
-        raster::clip_to_rect(pts, n, width_, height_, scratch_->clipped, scratch_->clip_tmp);
-        pts = scratch_->clipped.data();
-        n = scratch_->clipped.size();
+        raster::clip_to_rect(pts, n, width_, height_, ws.clipped, ws.clip_tmp);
+        pts = ws.clipped.data();
+        n = ws.clipped.size();
         if (n < 3) return;
     }
     const double sign = twice_signed_area(pts, n) < 0 ? -1.0 : 1.0;
-    sweep(pts, n);
-    const std::vector<raster::Cell>& cells = scratch_->cells;
-    const std::vector<raster::Run>& runs = scratch_->runs;
+    // The polygon's cells and runs: compute_coverage's exact rasterisation (coverage_internal.hpp).
+    ws.cells.clear();
+    ws.runs.clear();
+    raster::rasterize_polygon(pts, n, ws.raster, ws.cells, ws.runs);
+    const std::vector<raster::Cell>& cells = ws.cells;
+    const std::vector<raster::Run>& runs = ws.runs;
     for (const raster::Run& r : runs) {
         if (r.y < 0 || r.y >= height_) continue;
         const std::int32_t x0 = std::max(r.x0, 0), x1 = std::min(r.x1, width_);

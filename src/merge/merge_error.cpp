@@ -238,6 +238,7 @@ Status check_error_options(const ErrorMeshOptions& o) {
         return Status::error(StatusCode::invalid_argument, "error merge: vertex_evaluations must be >= 1");
     if (!(o.vertex_fraction > 0 && o.vertex_fraction <= 1))
         return Status::error(StatusCode::invalid_argument, "error merge: vertex_fraction must be in (0, 1]");
+    if (o.threads < 1) return Status::error(StatusCode::invalid_argument, "error merge: threads must be >= 1");
     return Status::success();
 }
 
@@ -261,16 +262,14 @@ Status cost_samples(const ImageView& image, std::vector<float>& pixels, std::int
     return Status::success();
 }
 
-// Σa, Σa·I_c, Σa·I_c² of every triangle, each rasterised exactly once.
-void triangle_moments(const TriMesh& mesh, PolygonMoments& raster,
+// Σa, Σa·I_c, Σa·I_c² of every triangle, each rasterised exactly once, on `threads` threads.
+void triangle_moments(const TriMesh& mesh, const PolygonMoments& raster, int threads,
                       std::vector<double>& moments) {
-    const std::size_t stride = raster.stride();
-    moments.assign(mesh.triangles.size() * stride, 0.0);
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-        const auto& tri = mesh.triangles[t];
-        const Vec2 pts[3] = {mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]};
-        raster.add(pts, 3, &moments[t * stride]);
-    }
+    moments.assign(mesh.triangles.size() * raster.stride(), 0.0);
+    merge_detail::add_polygon_moments(raster, mesh.triangles.size(), threads, moments.data(),
+                                      [&](std::size_t t, std::vector<Vec2>& pts) {
+                                          for (std::uint32_t v : mesh.triangles[t]) pts.push_back(mesh.vertices[v]);
+                                      });
 }
 
 // Vertex optimisation of one output mesh (the merger's own state is not touched, so the merge
@@ -422,7 +421,7 @@ Status merge_by_error(const TriMesh& mesh, const ImageView& image, const MergeOp
     st = raster.reset(std::move(pixels), channels, image.width, image.height);
     if (!st) return st;
     std::vector<double> moments;
-    triangle_moments(mesh, raster, moments);
+    triangle_moments(mesh, raster, options.threads, moments);
     merger.init_error(std::move(moments), raster);
 
     const bool perturb = merge_options.perturb && merge_options.perturb_distance_px > 0;

@@ -11,8 +11,11 @@
 #pragma once
 
 #include "ccm/coverage.hpp"
+#include "ccm/detail/parallel.hpp"
 #include "ccm/merge.hpp"
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <queue>
 #include <vector>
@@ -313,5 +316,30 @@ Status check_merge_options(const MergeOptions& options);
 /// Exact test that a closed polygon whose every corner is a strict left turn winds once (is
 /// simple and convex): the sign of dy along its edges changes exactly twice, cyclically.
 bool winds_once(const std::vector<Vec2>& pts);
+
+/// Polygons per work item of add_polygon_moments: fixed, so the items do not depend on the
+/// thread count.
+inline constexpr std::size_t kPolygonsPerItem = 1024;
+
+/// Adds the moments of polygon k to moments[k * stride .. (k + 1) * stride) for every k < count,
+/// where corners(k, pts) fills pts with polygon k's corners. On `threads` threads (each with a
+/// workspace of its own); each polygon is one add into its own slot, as in a loop on one thread,
+/// so the result is the same for every count.
+template <typename Corners>
+void add_polygon_moments(const PolygonMoments& raster, std::size_t count, int threads, double* moments,
+                         const Corners& corners) {
+    const std::size_t stride = raster.stride();
+    const std::size_t items = (count + kPolygonsPerItem - 1) / kPolygonsPerItem;
+    std::vector<PolygonMoments::Workspace> workspaces(detail::worker_count(threads, items));
+    std::vector<std::vector<Vec2>> pts(workspaces.size());
+    detail::parallel_for(threads, items, [&](std::size_t item, std::size_t worker) {
+        const std::size_t end = std::min(count, (item + 1) * kPolygonsPerItem);
+        for (std::size_t k = item * kPolygonsPerItem; k < end; ++k) {
+            pts[worker].clear();
+            corners(k, pts[worker]);
+            raster.add(pts[worker].data(), pts[worker].size(), moments + k * stride, workspaces[worker]);
+        }
+    });
+}
 
 }  // namespace ccm::merge_detail

@@ -57,7 +57,7 @@ struct Corner {
 class VertexOptimizer {
 public:
     VertexOptimizer(PolygonMesh& mesh, PolygonMoments& moments, double bound_rad, double width,
-                    double height, std::size_t max_evaluations, double fraction)
+                    double height, std::size_t max_evaluations, double fraction, int threads)
         : mesh_(mesh), moments_(moments), stride_(moments.stride()), bound_rad_(bound_rad),
           width_(width), height_(height), max_evaluations_(max_evaluations), fraction_(fraction) {
         index_corners();
@@ -65,11 +65,10 @@ public:
         gradient_.assign(mesh_.vertices.size(), Vec2{0.0, 0.0});
         gradient_known_.assign(mesh_.vertices.size(), 0);
         face_m_.assign(mesh_.faces.size() * stride_, 0.0);
-        for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
-            pts_.clear();
-            for (std::uint32_t v : mesh_.faces[f]) pts_.push_back(mesh_.vertices[v]);
-            moments_.add(pts_.data(), pts_.size(), &face_m_[f * stride_]);
-        }
+        merge_detail::add_polygon_moments(moments_, mesh_.faces.size(), threads, face_m_.data(),
+                                          [&](std::size_t f, std::vector<Vec2>& pts) {
+                                              for (std::uint32_t v : mesh_.faces[f]) pts.push_back(mesh_.vertices[v]);
+                                          });
     }
 
     /// One pass over the vertices in index order; returns the number of accepted moves. After
@@ -357,22 +356,36 @@ private:
         return kNoIndex;
     }
 
+    // The length of the shortest edge at w (at most 4 kMaxStepPx), measured again before every
+    // step: a step is at most a quarter of it, so a move leaves every edge at w at least 3/4 of
+    // its length, and steps below kMinStepPx are not tried, so no edge at w becomes shorter than
+    // 3/16 px. (Measured once per vertex, four steps of a quarter could end within an ulp of a
+    // neighbour: a face convex by exact orient2d, with an edge of 1e-14 px that any scaling of
+    // the mesh, as a render at another size, rounds to a repeated vertex.)
+    double shortest_edge_at(std::uint32_t w) const {
+        double shortest = kMaxStepPx * 4;
+        const Vec2 p = mesh_.vertices[w];
+        for (std::uint32_t k = corner_start_[w]; k < corner_start_[w + 1]; ++k) {
+            const Corner c = corners_[k];
+            const std::size_t n = mesh_.faces[c.face].size();
+            for (const Vec2 x : {at(c.face, c.index + n - 1), at(c.face, c.index + 1)})
+                shortest = std::min(shortest, std::sqrt(dot(x - p, x - p)));
+        }
+        return shortest;
+    }
+
     // Descent at w: along minus the derivative (projected on the line for a sliding vertex),
     // the longest of the halving steps that lowers RE exactly, repeated while the evaluations
     // last. Returns the number of moves.
     std::size_t optimise_vertex(std::uint32_t w) {
-        double shortest = kMaxStepPx * 4, scale = 0.0;
-        for (std::uint32_t k = corner_start_[w]; k < corner_start_[w + 1]; ++k) {
-            const Corner c = corners_[k];
-            const std::size_t n = mesh_.faces[c.face].size();
-            const Vec2 p = mesh_.vertices[w], u = at(c.face, c.index + n - 1);
-            shortest = std::min(shortest, std::sqrt(dot(u - p, u - p)));
-            scale += face_m_[c.face * stride_ + stride_ - 1];
-        }
+        double scale = 0.0;
+        for (std::uint32_t k = corner_start_[w]; k < corner_start_[w + 1]; ++k)
+            scale += face_m_[corners_[k].face * stride_ + stride_ - 1];
         const double noise = 1e-9 * scale;  // improvements below are rounding of the sums
         const Vec2 start = mesh_.vertices[w];
         std::size_t evaluations = 0, moves = 0;
         while (evaluations < max_evaluations_) {
+            const double shortest = shortest_edge_at(w);  // again after every move
             Vec2 g = cached_gradient(w);
             if (mobility_[w] == Mobility::slide) g = dot(g, slide_dir_[w]) * slide_dir_[w];
             const double gl = std::sqrt(dot(g, g));
@@ -465,7 +478,9 @@ Status optimize_vertices(PolygonMesh& mesh, PolygonMoments& moments, double widt
     }
     if (options.vertex_sweeps == 0 || mesh.faces.empty()) return Status::success();
     const double bound_rad = min_angle_deg * (3.14159265358979323846 / 180.0);
-    VertexOptimizer opt(mesh, moments, bound_rad, width, height, options.vertex_evaluations, options.vertex_fraction);
+    if (options.threads < 1) return Status::error(StatusCode::invalid_argument, "vertex optimisation: threads must be >= 1");
+    VertexOptimizer opt(mesh, moments, bound_rad, width, height, options.vertex_evaluations, options.vertex_fraction,
+                        options.threads);
     for (std::uint32_t s = 0; s < options.vertex_sweeps; ++s) {
         const std::size_t moves = opt.sweep();
         report.moves += moves;

@@ -140,7 +140,9 @@ Status merge_error_objective(const ImageView& image, const PipelineOptions& opti
                              std::vector<MergeReport>& reports) {
     std::vector<std::size_t> counts = options.face_counts;
     if (counts.empty() && options.merge.target_faces != 0) counts.push_back(options.merge.target_faces);
-    Status st = merge_by_error(result.triangles, image, options.merge, options.error, counts, meshes,
+    ErrorMeshOptions error = options.error;
+    error.threads = options.threads;
+    Status st = merge_by_error(result.triangles, image, options.merge, error, counts, meshes,
                                reports, result.error_report);
     if (!st) return stage_error("merge", st);
     return Status::success();
