@@ -143,6 +143,34 @@ TEST_CASE("parallel: the pipeline, its colour fit and its render are the same fo
     }
 }
 
+TEST_CASE("parallel: the error objective's meshes are the same for 1, 2, 3 and 7 threads", "[threads][pipeline]") {
+    // Counts large enough on the bundled photo that the triangles' moments span several work
+    // items of 1024 polygons (the densified triangulation has thousands of triangles).
+    for (const ccm::Image& image : test_images()) {
+        ccm::PipelineOptions options;
+        options.objective = ccm::MergeObjective::error;
+        options.face_counts = {1200, 300};
+        options.validate = true;
+        ccm::PipelineResult first;
+        for (int threads : kThreadCounts) {
+            options.threads = threads;
+            ccm::PipelineResult r;
+            REQUIRE(ccm::run_pipeline(image.view(), options, r).ok());
+            REQUIRE(r.curve.size() == 2);
+            if (threads == 1) {
+                first = std::move(r);
+                continue;
+            }
+            for (std::size_t k = 0; k < 2; ++k) {
+                CHECK(r.curve[k].polygons.faces == first.curve[k].polygons.faces);
+                CHECK(same_bits(r.curve[k].polygons.vertices, first.curve[k].polygons.vertices));
+                CHECK(same_bits(r.curve[k].nrms, first.curve[k].nrms));
+            }
+        }
+        if (image.width == 512) CHECK(first.triangles.triangles.size() > 2048);
+    }
+}
+
 TEST_CASE("parallel: a thread count below 1 is refused", "[threads]") {
     ccm::testing::SplitMix64 rng{5};
     const ccm::Image image = random_picture(rng, 40, 30, 1);
