@@ -70,8 +70,9 @@ struct PslgOptions {
     /// Work budget, in neighbour-grid entries scanned (PslgReport::work): 0 = automatic,
     /// 256 x (segments + 64). Real LSD output needs 15-30 per segment; 200 lines through one
     /// point need about 270 each; a soup of long crossing segments can need thousands (each one
-    /// meets hundreds of edges), and the budget bounds the time it takes. When it runs out, the remaining (shortest) segments are skipped, the
-    /// graph is still valid, and build_pslg returns budget_exhausted.
+    /// meets hundreds of edges), and the budget bounds the time it takes. When it runs out, the
+    /// remaining (shortest) segments are skipped, the graph is still valid, and build_pslg
+    /// returns budget_exhausted.
     std::uint64_t max_work = 0;
     /// Input size bounds (max_segments is checked).
     Limits limits{};

@@ -39,10 +39,10 @@ namespace {
 
 constexpr std::uintptr_t kHugePage = std::uintptr_t{1} << 21;  // x86-64 and aarch64 (4 KiB base pages)
 
-// Asks for huge pages in the pages of [p, p + size). The kernel then maps every 2 MiB-aligned
-// stretch of them that lies inside one mapping with a single huge page (a large block has a
-// mapping of its own, which Linux places on a 2 MiB boundary). Advice only: when the kernel
-// has huge pages off or none free, the pages are ordinary ones, as without this call.
+// Asks for huge pages in the pages of [p, p + size). The kernel then backs every 2 MiB-aligned
+// stretch of them with a single huge page on its first touch. Advice only: when the kernel has
+// huge pages off or none free, the pages are ordinary ones, as without this call; the advice
+// stays on the pages when malloc hands them out again, which only asks the same for them.
 void advise_huge_pages(void* p, std::size_t size) {
     const std::uintptr_t page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
     const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(p) & ~(page - 1);

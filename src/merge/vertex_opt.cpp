@@ -476,9 +476,9 @@ Status optimize_vertices(PolygonMesh& mesh, PolygonMoments& moments, double widt
             if (v >= mesh.vertices.size())
                 return Status::error(StatusCode::invalid_argument, "vertex optimisation: bad vertex index");
     }
+    if (options.threads < 1) return Status::error(StatusCode::invalid_argument, "vertex optimisation: threads must be >= 1");
     if (options.vertex_sweeps == 0 || mesh.faces.empty()) return Status::success();
     const double bound_rad = min_angle_deg * (3.14159265358979323846 / 180.0);
-    if (options.threads < 1) return Status::error(StatusCode::invalid_argument, "vertex optimisation: threads must be >= 1");
     VertexOptimizer opt(mesh, moments, bound_rad, width, height, options.vertex_evaluations, options.vertex_fraction,
                         options.threads);
     for (std::uint32_t s = 0; s < options.vertex_sweeps; ++s) {
