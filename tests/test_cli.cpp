@@ -3,6 +3,7 @@
 #include "catch2/catch.hpp"
 
 #include "ccm/version.hpp"
+#include "cli/sanitized.hpp"
 #include "support/run_command.hpp"
 
 #include <cstdio>
@@ -61,15 +62,7 @@ TEST_CASE("usage errors exit with code 2 and say what was wrong", "[cli]") {
 // run fails with a message and exit code 1 instead of aborting, and the other image of the
 // directory is still processed. Not in sanitizer builds, whose runtimes reserve far more address
 // space than the limit; not without exceptions, where a failed allocation ends the program.
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#define CCM_TEST_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define CCM_TEST_SANITIZED 1
-#endif
-#if defined(__cpp_exceptions) && !defined(CCM_TEST_SANITIZED) && defined(__linux__)
+#if defined(__cpp_exceptions) && !defined(CCM_SANITIZED) && defined(__linux__)
 TEST_CASE("ccm run: out of memory fails the image with a message, the others still run", "[cli]") {
     const std::string dir = ccm_test::make_temp_dir("cli_oom");
     const std::string in = dir + "/in";

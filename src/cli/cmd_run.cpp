@@ -7,6 +7,7 @@
 #include "cli/cli.hpp"
 #include "cli/html_page.hpp"
 #include "cli/run_curve.hpp"
+#include "cli/sanitized.hpp"
 
 #include "ccm/io.hpp"
 #include "ccm/mesh_io.hpp"
@@ -341,9 +342,11 @@ Status append_file(const std::string& path, const std::string& text) {
 // Gives the free pages of the heap back to the system. glibc keeps freed blocks resident once
 // its trim threshold has grown past the largest block freed (LSD's and the coverage's per-pixel
 // buffers), so without this the pictures' buffers would be added to the leftovers of the
-// pipeline instead of reusing their room: about 1 byte per pixel of the peak.
+// pipeline instead of reusing their room: about 1 byte per pixel of the peak. Not in sanitizer
+// builds: their allocator owns the memory there, and glibc's trim would set up and walk its own
+// unused arenas, two `--jobs` workers at once (a crash under ASan).
 void release_free_memory() {
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) && !defined(CCM_SANITIZED)
     malloc_trim(0);
 #endif
 }

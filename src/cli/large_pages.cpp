@@ -15,16 +15,9 @@
 // SPDX-License-Identifier: MIT
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
-#include <cstddef>
+#include "cli/sanitized.hpp"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#define CCM_SANITIZED 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define CCM_SANITIZED 1
-#endif
+#include <cstddef>
 
 #if defined(__linux__) && !defined(CCM_SANITIZED)
 
