@@ -85,36 +85,30 @@ inline std::uint8_t score8(std::uint8_t v) {
     return v < negated ? v : negated;
 }
 
+// Adds the heuristic's score of byte x under each of the five filters (section 9.2) to s[0..4],
+// by filter type; a, b and c are its left, upper and upper-left neighbours, 0 where the row has
+// none (then Sub is x, Average x - b / 2 and Paeth's prediction b, as the filters define).
+template <typename Sum>
+inline void add_filter_scores(std::uint8_t x, std::uint8_t a, std::uint8_t b, std::uint8_t c, Sum (&s)[5]) {
+    s[0] += score8(x);
+    s[1] += score8(static_cast<std::uint8_t>(x - a));
+    s[2] += score8(static_cast<std::uint8_t>(x - b));
+    s[3] += score8(static_cast<std::uint8_t>(x - floor_mean(a, b)));
+    s[4] += score8(paeth_residual(x, a, b, c));
+}
+
 // The heuristic's score of all five filters of one row in a single pass (section 9.2): cost[t]
 // is the sum of |byte| of the row filtered with type t. Only the winner is then written
 // (filter_row): storing five candidate rows and copying one was a third of the filter time.
 // `up` is the previous row, zeros for the first one.
 void filter_costs(const std::uint8_t* row, const std::uint8_t* up, std::size_t n, std::size_t bpp,
                   std::uint64_t cost[5]) {
-    std::uint64_t c0 = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0;
-    // The first pixel has no left neighbour: a = c = 0, and Paeth's prediction is then b.
+    std::uint64_t s[5] = {0, 0, 0, 0, 0};
+    // The first pixel has no left neighbour: a = c = 0.
     const std::size_t head = bpp < n ? bpp : n;
-    for (std::size_t i = 0; i < head; ++i) {
-        const std::uint8_t x = row[i], b = up[i];
-        c0 += score8(x);
-        c1 += score8(x);
-        c2 += score8(static_cast<std::uint8_t>(x - b));
-        c3 += score8(static_cast<std::uint8_t>(x - (b >> 1)));
-        c4 += score8(static_cast<std::uint8_t>(x - b));
-    }
-    for (std::size_t i = head; i < n; ++i) {
-        const std::uint8_t x = row[i], a = row[i - bpp], b = up[i], c = up[i - bpp];
-        c0 += score8(x);
-        c1 += score8(static_cast<std::uint8_t>(x - a));
-        c2 += score8(static_cast<std::uint8_t>(x - b));
-        c3 += score8(static_cast<std::uint8_t>(x - floor_mean(a, b)));
-        c4 += score8(paeth_residual(x, a, b, c));
-    }
-    cost[0] = c0;
-    cost[1] = c1;
-    cost[2] = c2;
-    cost[3] = c3;
-    cost[4] = c4;
+    for (std::size_t i = 0; i < head; ++i) add_filter_scores(row[i], 0, up[i], 0, s);
+    for (std::size_t i = head; i < n; ++i) add_filter_scores(row[i], row[i - bpp], up[i], up[i - bpp], s);
+    for (int t = 0; t < 5; ++t) cost[t] = s[t];
 }
 
 // Bytes of the sampled pixels gathered with their neighbours a (left), b (up), c (up-left),
@@ -126,19 +120,9 @@ struct SampleChunk {
 
     // Adds the five sums of the first m samples to cost. Each sum is < 256 * 128: 32 bits hold it.
     void score_into(std::size_t m, std::uint64_t cost[5]) const {
-        std::uint32_t c0 = 0, c1 = 0, c2 = 0, c3 = 0, c4 = 0;
-        for (std::size_t k = 0; k < m; ++k) {
-            c0 += score8(x[k]);
-            c1 += score8(static_cast<std::uint8_t>(x[k] - a[k]));
-            c2 += score8(static_cast<std::uint8_t>(x[k] - b[k]));
-            c3 += score8(static_cast<std::uint8_t>(x[k] - floor_mean(a[k], b[k])));
-            c4 += score8(paeth_residual(x[k], a[k], b[k], c[k]));
-        }
-        cost[0] += c0;
-        cost[1] += c1;
-        cost[2] += c2;
-        cost[3] += c3;
-        cost[4] += c4;
+        std::uint32_t s[5] = {0, 0, 0, 0, 0};
+        for (std::size_t k = 0; k < m; ++k) add_filter_scores(x[k], a[k], b[k], c[k], s);
+        for (int t = 0; t < 5; ++t) cost[t] += s[t];
     }
 };
 
