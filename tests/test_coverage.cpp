@@ -9,6 +9,7 @@
 #include "support/polygon_meshes.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 
@@ -134,6 +135,30 @@ TEST_CASE("coverage: single polygons agree with the Sutherland-Hodgman oracle", 
     }
     CHECK(tested == 400);
     CHECK(worst <= 1e-12);
+}
+
+TEST_CASE("coverage: polygon_pixel_areas with a reused workspace gives the same areas", "[coverage]") {
+    SplitMix64 rng(20261222);
+    const int w = 24, h = 20;
+    PixelAreaWorkspace workspace;
+    int compared = 0;
+    for (int it = 0; it < 300; ++it) {
+        const int n = 3 + static_cast<int>(rng.below(12));
+        const Vec2 centre{rng.uniform(-8, w + 8), rng.uniform(-8, h + 8)};
+        std::vector<Vec2> poly = ccm::testing::random_star_polygon(rng, centre, 0.3, 9.0, n, it % 2 == 0, 0.0);
+        if (it % 50 == 7) poly[0].x = std::numeric_limits<double>::quiet_NaN();  // refused, workspace kept
+        std::vector<PixelArea> fresh, reused;
+        const Status a = polygon_pixel_areas(poly, w, h, fresh);
+        const Status b = polygon_pixel_areas(poly.data(), poly.size(), w, h, workspace, reused);
+        REQUIRE(a.code == b.code);
+        REQUIRE(fresh.size() == reused.size());
+        for (std::size_t i = 0; i < fresh.size(); ++i) {
+            CHECK(fresh[i].pixel == reused[i].pixel);
+            CHECK(std::memcmp(&fresh[i].area, &reused[i].area, sizeof(double)) == 0);
+        }
+        compared += a.ok() && !fresh.empty() ? 1 : 0;
+    }
+    CHECK(compared > 150);  // most of them reach into the image
 }
 
 TEST_CASE("coverage: random meshes tile exactly and match the oracle", "[coverage]") {

@@ -1,5 +1,5 @@
 // tests/test_parallel.cpp — the `threads` options (docs/threads.md): LSD, the colour fit, the
-// render and the whole pipeline give the same bits with 1, 2, 3 and 7 threads, on the bundled
+// render, the overlay and the whole pipeline give the same bits with 1, 2, 3 and 7 threads, on the bundled
 // photo and on seeded random images (gray and colour, sizes that do not divide into the bands),
 // and a thread count below 1 is refused. CI also runs these in the ThreadSanitizer build
 // (.ci/fuzz, tag [threads]), which reports any data race the comparisons would miss.
@@ -66,6 +66,14 @@ std::vector<ccm::Image> test_images() {
     return images;
 }
 
+// The photo's samples as RGB bytes (gray repeated), what an overlay with nothing drawn holds.
+std::vector<std::uint8_t> photo_as_rgb(const ccm::Image& photo) {
+    std::vector<std::uint8_t> rgb;
+    for (std::size_t p = 0; p < static_cast<std::size_t>(photo.width) * photo.height; ++p)
+        for (int c = 0; c < 3; ++c) rgb.push_back(photo.bytes[p * photo.channels + (photo.channels == 3 ? c : 0)]);
+    return rgb;
+}
+
 bool same_segments(const std::vector<ccm::Segment>& a, const std::vector<ccm::Segment>& b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i)
@@ -121,6 +129,11 @@ TEST_CASE("parallel: the pipeline, its colour fit and its render are the same fo
                                      r.height + 3, ropt, rescaled)
                         .ok());
             render.bytes.insert(render.bytes.end(), rescaled.bytes.begin(), rescaled.bytes.end());
+            ccm::OverlayOptions oopt;
+            oopt.threads = threads;
+            ccm::Image overlay;
+            REQUIRE(ccm::render_overlay(image.view(), r.polygons, oopt, overlay).ok());
+            render.bytes.insert(render.bytes.end(), overlay.bytes.begin(), overlay.bytes.end());
             if (threads == 1) {
                 first = std::move(r);
                 first_render = std::move(render);
@@ -171,6 +184,50 @@ TEST_CASE("parallel: the error objective's meshes are the same for 1, 2, 3 and 7
     }
 }
 
+// Strokes in random places over a tall image (many row bands): short and long ones, across the
+// band boundaries, partly or wholly outside the image, one with a point too far away to draw,
+// and constrained edges drawn over the others, half transparent so that the order of the
+// blends shows in the bytes.
+TEST_CASE("parallel: the overlay is the same for 1, 2, 3 and 7 threads", "[threads][render]") {
+    ccm::testing::SplitMix64 rng{20261222};
+    for (int channels : {1, 3}) {
+        const int w = channels == 1 ? 61 : 200, h = channels == 1 ? 403 : 300;
+        const ccm::Image photo = random_picture(rng, w, h, channels);
+        ccm::PolygonMesh mesh;
+        for (int i = 0; i < 600; ++i) {
+            const ccm::Vec2 a{rng.uniform(-20, w + 20), rng.uniform(-20, h + 20)};
+            const double len = i % 10 == 0 ? rng.uniform(100, 500) : rng.uniform(0, 12);
+            const double angle = rng.uniform(0, 6.283185307179586);
+            const ccm::Vec2 b{a.x + len * std::cos(angle), a.y + len * std::sin(angle)};
+            const std::uint32_t k = static_cast<std::uint32_t>(mesh.vertices.size());
+            mesh.vertices.push_back(a);
+            mesh.vertices.push_back(b);
+            mesh.faces.push_back({k, k + 1});  // a two-point face: one edge
+            if (i % 4 == 0) mesh.constrained_edges.push_back({k, k + 1});
+        }
+        mesh.vertices.push_back({1e12, 5});
+        mesh.faces.push_back({0, static_cast<std::uint32_t>(mesh.vertices.size() - 1)});
+        for (double width : {1.0, 3.5}) {
+            ccm::OverlayOptions options;
+            options.line_width_px = width;
+            options.opacity = 0.6;
+            ccm::Image first;
+            for (int threads : kThreadCounts) {
+                options.threads = threads;
+                ccm::Image overlay;
+                REQUIRE(ccm::render_overlay(photo.view(), mesh, options, overlay).ok());
+                if (threads == 1) {
+                    first = std::move(overlay);
+                    continue;
+                }
+                CHECK(same_bits(overlay.bytes, first.bytes));
+            }
+            REQUIRE(first.bytes.size() == static_cast<std::size_t>(w) * h * 3);
+            CHECK(first.bytes != photo_as_rgb(photo));  // something was drawn
+        }
+    }
+}
+
 TEST_CASE("parallel: a thread count below 1 is refused", "[threads]") {
     ccm::testing::SplitMix64 rng{5};
     const ccm::Image image = random_picture(rng, 40, 30, 1);
@@ -191,6 +248,9 @@ TEST_CASE("parallel: a thread count below 1 is refused", "[threads]") {
     ccm::Image render;
     CHECK(ccm::render_coverage(r.coverage, r.fit.colors, r.fit.channels, render, 0).code ==
           ccm::StatusCode::invalid_argument);
+    ccm::OverlayOptions overlay;
+    overlay.threads = 0;
+    CHECK(ccm::render_overlay(image.view(), r.polygons, overlay, render).code == ccm::StatusCode::invalid_argument);
 }
 
 #if defined(__cpp_exceptions)

@@ -134,6 +134,26 @@ struct PixelArea {
 Status polygon_pixel_areas(const std::vector<Vec2>& polygon, std::int32_t width,
                            std::int32_t height, std::vector<PixelArea>& out);
 
+/// The clipper's and the rasteriser's buffers of polygon_pixel_areas, kept for a caller that
+/// computes many polygons (the overlay draws one per mesh edge): one per thread.
+class PixelAreaWorkspace {
+public:
+    PixelAreaWorkspace();
+    ~PixelAreaWorkspace();
+    PixelAreaWorkspace(PixelAreaWorkspace&&) noexcept;
+    PixelAreaWorkspace& operator=(PixelAreaWorkspace&&) noexcept;
+
+private:
+    friend Status polygon_pixel_areas(const Vec2*, std::size_t, std::int32_t, std::int32_t,
+                                      PixelAreaWorkspace&, std::vector<PixelArea>&);
+    struct Buffers;
+    std::unique_ptr<Buffers> buffers_;
+};
+/// polygon_pixel_areas of the n points at `polygon`, with the buffers of `workspace`: the same
+/// areas in the same order.
+Status polygon_pixel_areas(const Vec2* polygon, std::size_t n, std::int32_t width, std::int32_t height,
+                           PixelAreaWorkspace& workspace, std::vector<PixelArea>& out);
+
 /// Exact moments of polygons over an image, for costs of candidate faces (the error objective,
 /// docs/error-mesh.md): for a simple polygon P with a = Area(B_p ∩ P), the sums Σa, Σa·I_c and
 /// Σa·I_c² over the pixels p and channels c, from the same exact rasterisation as

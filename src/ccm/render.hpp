@@ -75,6 +75,8 @@ struct OverlayOptions {
     Rgb8 color{255, 48, 48};                   ///< mesh edges
     Rgb8 constrained_color{48, 200, 255};      ///< edges listed in mesh.constrained_edges
     double opacity = 1.0;                      ///< in [0, 1]
+    /// Threads drawing the edges (row bands), >= 1; the same image for every count.
+    int threads = 1;
 };
 
 /// The photo (any sample type, gray or colour; converted with to_u8, gray replicated) as 8-bit

@@ -387,7 +387,9 @@ Status write_outputs(const std::string& prefix, const std::string& path, const I
     }
     release_free_memory();
     Image overlay;
-    st = render_overlay(img.view(), r.polygons, OverlayOptions{}, overlay);
+    OverlayOptions oopt;
+    oopt.threads = cfg.pipeline.threads;
+    st = render_overlay(img.view(), r.polygons, oopt, overlay);
     if (!st) return st;
     return write_image(overlay.view(), prefix + "-overlay.png", PngOptions{cfg.png_level, cfg.pipeline.threads});
 }

@@ -359,27 +359,45 @@ Status face_major(const Coverage& coverage, FaceCoverage& out) {
     return Status::success();
 }
 
-Status polygon_pixel_areas(const std::vector<Vec2>& polygon, std::int32_t width,
-                           std::int32_t height, std::vector<PixelArea>& out) {
-    if (polygon.size() < 3) return bad("polygon_pixel_areas: fewer than 3 points");
-    if (width <= 0 || height <= 0) return bad("polygon_pixel_areas: empty image");
-    if (!raster::points_usable(polygon.data(), polygon.size()))
-        return bad("polygon_pixel_areas: a point is NaN, infinite or absurdly far away");
-    std::vector<Vec2> a, tmp;
-    raster::clip_to_rect(polygon.data(), polygon.size(), width, height, a, tmp);
-    if (a.size() < 3) return Status::success();
-    const double sign = twice_signed_area(a) < 0 ? -1.0 : 1.0;
+struct PixelAreaWorkspace::Buffers {
+    std::vector<Vec2> clipped, clip_tmp;
     raster::Scratch scratch;
     std::vector<raster::Cell> cells;
     std::vector<raster::Run> runs;
-    raster::rasterize_polygon(a.data(), a.size(), scratch, cells, runs);
-    for (const raster::Run& r : runs) {
+};
+PixelAreaWorkspace::PixelAreaWorkspace() = default;
+PixelAreaWorkspace::~PixelAreaWorkspace() = default;
+PixelAreaWorkspace::PixelAreaWorkspace(PixelAreaWorkspace&&) noexcept = default;
+PixelAreaWorkspace& PixelAreaWorkspace::operator=(PixelAreaWorkspace&&) noexcept = default;
+
+Status polygon_pixel_areas(const std::vector<Vec2>& polygon, std::int32_t width,
+                           std::int32_t height, std::vector<PixelArea>& out) {
+    PixelAreaWorkspace workspace;
+    return polygon_pixel_areas(polygon.data(), polygon.size(), width, height, workspace, out);
+}
+
+Status polygon_pixel_areas(const Vec2* polygon, std::size_t n, std::int32_t width, std::int32_t height,
+                           PixelAreaWorkspace& workspace, std::vector<PixelArea>& out) {
+    if (n < 3) return bad("polygon_pixel_areas: fewer than 3 points");
+    if (width <= 0 || height <= 0) return bad("polygon_pixel_areas: empty image");
+    if (!raster::points_usable(polygon, n))
+        return bad("polygon_pixel_areas: a point is NaN, infinite or absurdly far away");
+    if (!workspace.buffers_) workspace.buffers_.reset(new PixelAreaWorkspace::Buffers);  // first use, or moved from
+    PixelAreaWorkspace::Buffers& ws = *workspace.buffers_;
+    std::vector<Vec2>& a = ws.clipped;
+    raster::clip_to_rect(polygon, n, width, height, a, ws.clip_tmp);
+    if (a.size() < 3) return Status::success();
+    const double sign = twice_signed_area(a) < 0 ? -1.0 : 1.0;
+    ws.cells.clear();
+    ws.runs.clear();
+    raster::rasterize_polygon(a.data(), a.size(), ws.scratch, ws.cells, ws.runs);
+    for (const raster::Run& r : ws.runs) {
         if (r.y < 0 || r.y >= height) continue;
         for (std::int32_t x = std::max(r.x0, 0); x < std::min(r.x1, width); ++x)
             out.push_back({static_cast<std::uint32_t>(static_cast<std::size_t>(r.y) * width + x),
                            sign * r.winding});
     }
-    for (const raster::Cell& c : cells) {
+    for (const raster::Cell& c : ws.cells) {
         if (c.y < 0 || c.y >= height || c.x < 0 || c.x >= width) continue;
         out.push_back({static_cast<std::uint32_t>(static_cast<std::size_t>(c.y) * width + c.x),
                        sign * c.area});
