@@ -339,14 +339,24 @@ Status append_file(const std::string& path, const std::string& text) {
     return Status::success();
 }
 
-// Gives the free pages of the heap back to the system. glibc keeps freed blocks resident once
-// its trim threshold has grown past the largest block freed (LSD's and the coverage's per-pixel
-// buffers), so without this the pictures' buffers would be added to the leftovers of the
-// pipeline instead of reusing their room: about 1 byte per pixel of the peak. Not in sanitizer
+// Gives the free pages of the heap back to the system when they are many. glibc keeps freed
+// blocks resident once its trim threshold has grown past the largest block freed (LSD's and the
+// coverage's per-pixel buffers), so without this the pictures' buffers of a large photo would be
+// added to the leftovers of the pipeline instead of reusing their room: about 1 byte per pixel
+// of the peak (eveningglow, 4 MP: 47.6 MB with the trims, 51.6 without). Below
+// kWorthReleasing the memory is kept: giving it back saves nothing a machine would notice, and
+// taking it again costs a page fault per 4 KiB (on this project's 2-core machine 6-12 % of a
+// small photo's whole `ccm run`, docs/threads.md#memory-and-page-faults). Not in sanitizer
 // builds: their allocator owns the memory there, and glibc's trim would set up and walk its own
 // unused arenas, two `--jobs` workers at once (a crash under ASan).
 void release_free_memory() {
 #if defined(__GLIBC__) && !defined(CCM_SANITIZED)
+    constexpr std::size_t kWorthReleasing = std::size_t{8} << 20;
+#if __GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33)
+    if (mallinfo2().fordblks < kWorthReleasing) return;  // free bytes in all of malloc's arenas
+#else
+    (void)kWorthReleasing;  // no mallinfo2 before glibc 2.33: always released, as before
+#endif
     malloc_trim(0);
 #endif
 }
