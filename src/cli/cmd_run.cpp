@@ -345,7 +345,7 @@ Status append_file(const std::string& path, const std::string& text) {
 // added to the leftovers of the pipeline instead of reusing their room: about 1 byte per pixel
 // of the peak (eveningglow, 4 MP: 47.6 MB with the trims, 51.6 without). Below
 // kWorthReleasing the memory is kept: giving it back saves nothing a machine would notice, and
-// taking it again costs a page fault per 4 KiB (on this project's 2-core machine 6-12 % of a
+// taking it again costs a page fault per 4 KiB (on this project's 2-core machine 5-13 % of a
 // small photo's whole `ccm run`, docs/threads.md#memory-and-page-faults). Not in sanitizer
 // builds: their allocator owns the memory there, and glibc's trim would set up and walk its own
 // unused arenas, two `--jobs` workers at once (a crash under ASan).
