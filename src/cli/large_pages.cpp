@@ -1,11 +1,18 @@
-// cli/large_pages.cpp — the `ccm` program's global operator new: blocks of 2 MiB and more are
-// offered to the kernel for transparent huge pages (docs/threads.md#memory-and-page-faults).
+// cli/large_pages.cpp — the `ccm` program's global operator new: fresh memory is mapped in large
+// pieces (docs/threads.md#memory-and-page-faults).
 //
 // Why: a run touches tens of megabytes of fresh memory once (LSD's scaled image and seed list,
 // the coverage's per-pixel arrays, the pictures), and on Linux each 4 KiB page costs a fault
-// on first touch, which is about a quarter of a 4-megapixel run on a virtual machine. With
-// madvise(MADV_HUGEPAGE) a 2 MiB region faults once, and its TLB entry covers 512 times as
-// much. The outputs do not change: this decides only how memory is mapped.
+// on first touch, which was about a quarter of a 4-megapixel run on a virtual machine. Two
+// kinds of advice to the kernel cut that down:
+// - blocks of 2 MiB and more are marked for transparent huge pages (madvise MADV_HUGEPAGE): a
+//   2 MiB region faults once, and its TLB entry covers 512 times as much;
+// - memory that is surely fresh (what the heap grows by, and blocks of 128 KiB and more, which
+//   malloc usually maps on their own) is faulted in by one call (MADV_POPULATE_WRITE) instead
+//   of a fault per page: the kernel does the same work without a trap for every 4 KiB, which
+//   on a virtual machine is most of a fault's cost.
+// The outputs do not change: this decides only how and when memory is mapped. Memory a block
+// reserves but never uses is now resident too, which raises the peak a little (docs/threads.md).
 //
 // Only the command-line program does this; the library allocates through whatever operator new
 // the program it is linked into has. Elsewhere (other systems, sanitizer builds, whose runtimes
@@ -21,6 +28,7 @@
 
 #if defined(__linux__) && !defined(CCM_SANITIZED)
 
+#include <atomic>
 #include <cstdint>
 #include <cstdlib>
 #include <new>
@@ -43,6 +51,39 @@ void advise_huge_pages(void* p, std::size_t size) {
     madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 }
 
+// Faults in the pages of [begin, end) that lie wholly inside it, in one call. Advice only: a
+// kernel before Linux 5.14 does not know it (EINVAL) and the pages fault on first touch as
+// before. The value is Linux's, for C libraries whose headers predate it.
+#if defined(MADV_POPULATE_WRITE)
+constexpr int kPopulateWrite = MADV_POPULATE_WRITE;
+#else
+constexpr int kPopulateWrite = 23;
+#endif
+void populate(std::uintptr_t begin, std::uintptr_t end) {
+    const std::uintptr_t page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+    begin = (begin + page - 1) & ~(page - 1);
+    end &= ~(page - 1);
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, kPopulateWrite);
+}
+
+// Blocks from this size on are populated when they are handed out: glibc maps them on their own
+// (its first mmap threshold), so their pages are fresh, unless its threshold has grown since and
+// they come from the heap, where populating pages already there costs only the call.
+constexpr std::size_t kFreshBlock = std::size_t{128} << 10;
+
+// The end of the heap when it was last looked at.
+std::atomic<std::uintptr_t> heap_seen_end{0};
+
+// Populates what the heap (malloc's sbrk arena) gained since it was last looked at: those pages
+// are fresh. sbrk(0) only reads the current end. When the heap has shrunk (its top given back),
+// the end is taken as it is and the growth from there is populated. Threads that race here at
+// worst populate the same pages twice.
+void populate_heap_growth() {
+    const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    const std::uintptr_t seen = heap_seen_end.exchange(end, std::memory_order_relaxed);
+    if (seen != 0 && end > seen) populate(seen, end);
+}
+
 }  // namespace
 
 // The replaceable allocation function and its matching deallocation functions (the array and
@@ -53,6 +94,9 @@ void* operator new(std::size_t size) {
     for (;;) {
         if (void* p = std::malloc(size)) {
             if (size >= kHugePage) advise_huge_pages(p, size);
+            if (size >= kFreshBlock)
+                populate(reinterpret_cast<std::uintptr_t>(p), reinterpret_cast<std::uintptr_t>(p) + size);
+            populate_heap_growth();
             return p;
         }
         const std::new_handler handler = std::get_new_handler();
