@@ -107,7 +107,7 @@ const char* const kHelpRun =
     "  --html FILE          also write the stage explorer: one self-contained HTML page with\n"
     "                       every stage as a layer over the photo (single IMAGE only)\n"
     "  --threads N          threads inside each image's run; same output for any N\n"
-    "                       (default: every core)\n"
+    "                       (default: every core, shared among the --jobs)\n"
     "  -j, --jobs N         DIR: process N images at once; output and CSV rows stay in\n"
     "                       sorted order                                           (1)\n"
     "  --shard K/M          DIR: only the images at positions K, K+M, K+2M, ... (1-based)\n"
@@ -128,6 +128,7 @@ struct RunConfig {
     double scale = 1.0;
     int png_level = kDefaultPngLevel;
     int jobs = 1;               // images processed at once (DIR input)
+    bool threads_given = false;  // --threads N; else every core, shared among the jobs
     std::int64_t shard_k = 1;   // --shard K/M: this process takes every M-th image from the K-th
     std::int64_t shard_m = 1;
     bool images = true;
@@ -735,7 +736,10 @@ const RunIntegerOption kRunIntegerOptions[] = {
     {"--max-steiner", 0, std::int64_t{1} << 40,
      [](RunConfig& c, std::int64_t n) { c.pipeline.refine.max_steiner_points = static_cast<std::size_t>(n); }},
     {"--lsd-bins", 1, std::int64_t{1} << 30, [](RunConfig& c, std::int64_t n) { c.pipeline.lsd.n_bins = static_cast<int>(n); }},
-    {"--threads", 1, 256, [](RunConfig& c, std::int64_t n) { c.pipeline.threads = static_cast<int>(n); }},
+    {"--threads", 1, 256, [](RunConfig& c, std::int64_t n) {
+         c.pipeline.threads = static_cast<int>(n);
+         c.threads_given = true;
+     }},
     {"--jobs", 1, 4096, [](RunConfig& c, std::int64_t n) { c.jobs = static_cast<int>(n); }},
     {"-j", 1, 4096, [](RunConfig& c, std::int64_t n) { c.jobs = static_cast<int>(n); }},
     {"--png-level", 1, 9, [](RunConfig& c, std::int64_t n) { c.png_level = static_cast<int>(n); }},
@@ -899,7 +903,13 @@ int run_directory(const std::string& input, const std::string& dir_out, bool hav
         files.swap(mine);
         if (files.empty()) return kExitOk;  // more shards than images: nothing to do here
     }
-    const int failed = run_all(files, dir, cfg, cfg.jobs);
+    // Without --threads the cores are shared among the images that run at once: one thread per
+    // core in all, since more would only take turns (on 2 cores, 13 photos with --jobs 2: 767 ms
+    // with a thread per job, 791 ms with two each).
+    RunConfig per_image = cfg;
+    const int at_once = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(cfg.jobs), files.size()));
+    if (!cfg.threads_given) per_image.pipeline.threads = std::max(1, default_threads() / at_once);
+    const int failed = run_all(files, dir, per_image, cfg.jobs);
     if (failed > 0) {
         std::fprintf(stderr, "ccm run: %d of %zu images failed\n", failed, files.size());
         return kExitFailure;
