@@ -904,8 +904,8 @@ int run_directory(const std::string& input, const std::string& dir_out, bool hav
         if (files.empty()) return kExitOk;  // more shards than images: nothing to do here
     }
     // Without --threads the cores are shared among the images that run at once: one thread per
-    // core in all, since more would only take turns (on 2 cores, 13 photos with --jobs 2: 767 ms
-    // with a thread per job, 791 ms with two each).
+    // core in all, since more would only take turns (on 2 cores, 13 photos with --jobs 2: 771 ms
+    // with a thread per job, 789 ms with two each).
     RunConfig per_image = cfg;
     const int at_once = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(cfg.jobs), files.size()));
     if (!cfg.threads_given) per_image.pipeline.threads = std::max(1, default_threads() / at_once);

@@ -80,6 +80,7 @@ std::atomic<std::uintptr_t> heap_seen_end{0};
 // worst populate the same pages twice.
 void populate_heap_growth() {
     const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+    if (end == heap_seen_end.load(std::memory_order_relaxed)) return;  // most calls: no write to share
     const std::uintptr_t seen = heap_seen_end.exchange(end, std::memory_order_relaxed);
     if (seen != 0 && end > seen) populate(seen, end);
 }

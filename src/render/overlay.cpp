@@ -97,7 +97,7 @@ void copy_rows_as_rgb(const ImageView& src, std::size_t y0, std::size_t y1, Imag
 // whose rows meet it, and blends only its own rows: every pixel then sees the same strokes in
 // the same order with the same areas as when one thread draws the whole image as one band, so
 // the bytes do not depend on the bands or the thread count. A stroke that crosses into the next
-// band is rasterised once more there: with 128 rows, about a tenth of a photo mesh's strokes.
+// band is rasterised once more there: with 128 rows, 7 % of aloe's strokes are.
 constexpr std::int32_t kBandRows = 128;
 
 // The 8-bit photo `src` as RGB into `canvas` (its size, 3 channels) with the strokes drawn over
