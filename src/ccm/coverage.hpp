@@ -134,8 +134,10 @@ struct PixelArea {
 Status polygon_pixel_areas(const std::vector<Vec2>& polygon, std::int32_t width,
                            std::int32_t height, std::vector<PixelArea>& out);
 
-/// The clipper's and the rasteriser's buffers of polygon_pixel_areas, kept for a caller that
-/// computes many polygons (the overlay draws one per mesh edge): one per thread.
+class PolygonMoments;
+/// The clipper's and the rasteriser's buffers, kept across polygons by a caller that computes
+/// many (the overlay draws one per mesh edge; PolygonMoments::add takes one as its Workspace):
+/// one per thread.
 class PixelAreaWorkspace {
 public:
     PixelAreaWorkspace();
@@ -146,6 +148,7 @@ public:
 private:
     friend Status polygon_pixel_areas(const Vec2*, std::size_t, std::int32_t, std::int32_t,
                                       PixelAreaWorkspace&, std::vector<PixelArea>&);
+    friend class PolygonMoments;
     struct Buffers;
     std::unique_ptr<Buffers> buffers_;
 };
@@ -176,18 +179,7 @@ public:
     /// The rasteriser's buffers for add, reused across polygons. add without one uses the
     /// object's own; threads that add at once each pass a workspace of their own (add only reads
     /// the object then).
-    class Workspace {
-    public:
-        Workspace();
-        ~Workspace();
-        Workspace(Workspace&&) noexcept;
-        Workspace& operator=(Workspace&&) noexcept;
-
-    private:
-        friend class PolygonMoments;
-        struct Buffers;
-        std::unique_ptr<Buffers> buffers_;
-    };
+    using Workspace = PixelAreaWorkspace;
     /// Adds the moments of the simple polygon pts[0..n-1] (either orientation; parts outside the
     /// image count for nothing) to m[0 .. stride()). Fewer than 3 points, a point that is not
     /// finite or farther than 1e9 from the origin in x or y (polygon_pixel_areas refuses the same),

@@ -359,16 +359,30 @@ Status face_major(const Coverage& coverage, FaceCoverage& out) {
     return Status::success();
 }
 
-struct PixelAreaWorkspace::Buffers {
-    std::vector<Vec2> clipped, clip_tmp;
-    raster::Scratch scratch;
-    std::vector<raster::Cell> cells;
-    std::vector<raster::Run> runs;
-};
 PixelAreaWorkspace::PixelAreaWorkspace() = default;
 PixelAreaWorkspace::~PixelAreaWorkspace() = default;
 PixelAreaWorkspace::PixelAreaWorkspace(PixelAreaWorkspace&&) noexcept = default;
 PixelAreaWorkspace& PixelAreaWorkspace::operator=(PixelAreaWorkspace&&) noexcept = default;
+
+PixelAreaWorkspace::Buffers& PixelAreaWorkspace::Buffers::of(PixelAreaWorkspace& workspace) {
+    if (!workspace.buffers_) workspace.buffers_.reset(new Buffers);
+    return *workspace.buffers_;
+}
+
+bool PixelAreaWorkspace::Buffers::sweep(const Vec2* pts, std::size_t n, std::int32_t width, std::int32_t height,
+                                        double& sign) {
+    if (!raster::inside_rect(pts, n, width, height)) {
+        raster::clip_to_rect(pts, n, width, height, clipped, clip_tmp);
+        pts = clipped.data();
+        n = clipped.size();
+        if (n < 3) return false;
+    }
+    sign = twice_signed_area(pts, n) < 0 ? -1.0 : 1.0;
+    cells.clear();
+    runs.clear();
+    raster::rasterize_polygon(pts, n, raster, cells, runs);
+    return true;
+}
 
 Status polygon_pixel_areas(const std::vector<Vec2>& polygon, std::int32_t width,
                            std::int32_t height, std::vector<PixelArea>& out) {
@@ -382,15 +396,9 @@ Status polygon_pixel_areas(const Vec2* polygon, std::size_t n, std::int32_t widt
     if (width <= 0 || height <= 0) return bad("polygon_pixel_areas: empty image");
     if (!raster::points_usable(polygon, n))
         return bad("polygon_pixel_areas: a point is NaN, infinite or absurdly far away");
-    if (!workspace.buffers_) workspace.buffers_.reset(new PixelAreaWorkspace::Buffers);  // first use, or moved from
-    PixelAreaWorkspace::Buffers& ws = *workspace.buffers_;
-    std::vector<Vec2>& a = ws.clipped;
-    raster::clip_to_rect(polygon, n, width, height, a, ws.clip_tmp);
-    if (a.size() < 3) return Status::success();
-    const double sign = twice_signed_area(a) < 0 ? -1.0 : 1.0;
-    ws.cells.clear();
-    ws.runs.clear();
-    raster::rasterize_polygon(a.data(), a.size(), ws.scratch, ws.cells, ws.runs);
+    PixelAreaWorkspace::Buffers& ws = PixelAreaWorkspace::Buffers::of(workspace);
+    double sign = 1.0;
+    if (!ws.sweep(polygon, n, width, height, sign)) return Status::success();
     for (const raster::Run& r : ws.runs) {
         if (r.y < 0 || r.y >= height) continue;
         for (std::int32_t x = std::max(r.x0, 0); x < std::min(r.x1, width); ++x)

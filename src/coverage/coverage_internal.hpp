@@ -14,6 +14,7 @@
 #pragma once
 
 #include "ccm/core.hpp"
+#include "ccm/coverage.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -87,3 +88,25 @@ void clip_to_rect(const Vec2* pts, std::size_t n, double w, double h, std::vecto
                   std::vector<Vec2>& tmp);
 
 }  // namespace ccm::raster
+
+namespace ccm {
+
+/// PixelAreaWorkspace's buffers (coverage.hpp), and the step polygon_pixel_areas and
+/// PolygonMoments::add share: one polygon's exact rasterisation over a width x height image.
+struct PixelAreaWorkspace::Buffers {
+    raster::Scratch raster;
+    std::vector<raster::Cell> cells;
+    std::vector<raster::Run> runs;
+    std::vector<Vec2> clipped, clip_tmp;  // a polygon reaching outside the image, clipped to it
+
+    /// The buffers of `workspace`, made on its first use (or after it was moved from).
+    static Buffers& of(PixelAreaWorkspace& workspace);
+    /// The cells and runs of pts[0..n-1] (n >= 3, raster::points_usable) into `cells` and
+    /// `runs`; a polygon that reaches outside the image is clipped to it first, so that it costs
+    /// its perimeter inside (clipping one inside it would give the same points). `sign` is the
+    /// sign of the rasterised polygon's area. False, with nothing rasterised, when fewer than 3
+    /// points are left.
+    bool sweep(const Vec2* pts, std::size_t n, std::int32_t width, std::int32_t height, double& sign);
+};
+
+}  // namespace ccm

@@ -16,18 +16,6 @@
 
 namespace ccm {
 
-struct PolygonMoments::Workspace::Buffers {
-    raster::Scratch raster;
-    std::vector<raster::Cell> cells;
-    std::vector<raster::Run> runs;
-    std::vector<Vec2> clipped, clip_tmp;  // a polygon reaching outside the image, clipped to it
-};
-
-PolygonMoments::Workspace::Workspace() = default;
-PolygonMoments::Workspace::~Workspace() = default;
-PolygonMoments::Workspace::Workspace(Workspace&&) noexcept = default;
-PolygonMoments::Workspace& PolygonMoments::Workspace::operator=(Workspace&&) noexcept = default;
-
 PolygonMoments::PolygonMoments() = default;
 PolygonMoments::~PolygonMoments() = default;
 PolygonMoments::PolygonMoments(PolygonMoments&&) noexcept = default;
@@ -81,25 +69,14 @@ void PolygonMoments::add_row_run(std::int32_t y, std::int32_t x0, std::int32_t x
 
 void PolygonMoments::add(const Vec2* pts, std::size_t n, double* m, Workspace& workspace) const {
     if (n < 3 || channels_ == 0) return;
-    if (!workspace.buffers_) workspace.buffers_.reset(new Workspace::Buffers);  // first use, or moved from
-    Workspace::Buffers& ws = *workspace.buffers_;
-    // A polygon inside the image (every face of a mesh) is rasterised as it is; its points are
-    // finite, so one pass over them decides. Outside it, a point the rasteriser cannot take adds
-    // nothing (NaN or infinite coordinates never end its row loop, and one edge 1e9 pixels long
-    // crosses as many cells), and the rest is clipped to the image first, so that it costs its
-    // perimeter inside.
-    if (!raster::inside_rect(pts, n, width_, height_)) {
-        if (!raster::points_usable(pts, n)) return;
-        raster::clip_to_rect(pts, n, width_, height_, ws.clipped, ws.clip_tmp);
-        pts = ws.clipped.data();
-        n = ws.clipped.size();
-        if (n < 3) return;
-    }
-    const double sign = twice_signed_area(pts, n) < 0 ? -1.0 : 1.0;
-    // The polygon's cells and runs: compute_coverage's exact rasterisation (coverage_internal.hpp).
-    ws.cells.clear();
-    ws.runs.clear();
-    raster::rasterize_polygon(pts, n, ws.raster, ws.cells, ws.runs);
+    // A point the rasteriser cannot take adds nothing (NaN or infinite coordinates never end its
+    // row loop, and one edge 1e9 pixels long crosses as many cells). The polygon's cells and
+    // runs are compute_coverage's exact rasterisation, clipped to the image where it reaches
+    // outside (coverage_internal.hpp).
+    if (!raster::points_usable(pts, n)) return;
+    Workspace::Buffers& ws = Workspace::Buffers::of(workspace);
+    double sign = 1.0;
+    if (!ws.sweep(pts, n, width_, height_, sign)) return;
     const std::vector<raster::Cell>& cells = ws.cells;
     const std::vector<raster::Run>& runs = ws.runs;
     for (const raster::Run& r : runs) {
