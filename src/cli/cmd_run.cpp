@@ -908,7 +908,7 @@ int run_directory(const std::string& input, const std::string& dir_out, bool hav
     // with a thread per job, 789 ms with two each).
     RunConfig per_image = cfg;
     const int at_once = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(cfg.jobs), files.size()));
-    if (!cfg.threads_given) per_image.pipeline.threads = std::max(1, default_threads() / at_once);
+    if (!cfg.threads_given) per_image.pipeline.threads = std::max(1, cfg.pipeline.threads / at_once);
     const int failed = run_all(files, dir, per_image, cfg.jobs);
     if (failed > 0) {
         std::fprintf(stderr, "ccm run: %d of %zu images failed\n", failed, files.size());

@@ -70,8 +70,10 @@ Status read_file(const std::string& path, std::vector<std::uint8_t>& bytes) {
     for (;;) {
         errno = 0;
         const std::size_t n = std::fread(buffer, 1, sizeof buffer, f);
-        if (n > 0 && bytes.empty()) reserve_hint(bytes, size_hint);
-        if (n > 0) bytes.insert(bytes.end(), buffer, buffer + n);
+        if (n > 0) {
+            if (bytes.empty()) reserve_hint(bytes, size_hint);
+            bytes.insert(bytes.end(), buffer, buffer + n);
+        }
         if (n < sizeof buffer) {
             if (std::ferror(f)) {
                 const int err = errno;
