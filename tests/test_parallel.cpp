@@ -1,7 +1,8 @@
 // tests/test_parallel.cpp — the `threads` options (docs/threads.md): LSD, the colour fit, the
 // render, the overlay and the whole pipeline give the same bits with 1, 2, 3 and 7 threads, on the bundled
 // photo and on seeded random images (gray and colour, sizes that do not divide into the bands),
-// and a thread count below 1 is refused. CI also runs these in the ThreadSanitizer build
+// colours fitted after the run (fit_pipeline_colors, what `ccm run` does beside the overlay) are
+// the run's, and a thread count below 1 is refused. CI also runs these in the ThreadSanitizer build
 // (.ci/fuzz, tag [threads]), which reports any data race the comparisons would miss.
 // SPDX-License-Identifier: MIT
 #include "catch2/catch.hpp"
@@ -154,6 +155,79 @@ TEST_CASE("parallel: the pipeline, its colour fit and its render are the same fo
         }
         CHECK(first.fit.re > 0);
     }
+}
+
+TEST_CASE("parallel: colours fitted after the run (fit_pipeline_colors) are run_pipeline's, bit for bit",
+          "[threads][pipeline]") {
+    // `ccm run` fits the colours on its own thread count while another thread draws the overlay:
+    // run_pipeline without colours, then fit_pipeline_colors, must give what one run_pipeline
+    // gives, for every thread count, both objectives and a curve of several meshes.
+    for (const ccm::Image& image : test_images()) {
+        for (const ccm::MergeObjective objective : {ccm::MergeObjective::faithful, ccm::MergeObjective::error}) {
+            ccm::PipelineOptions options;
+            options.objective = objective;
+            if (objective == ccm::MergeObjective::error) options.face_counts = {60, 25};
+            ccm::PipelineResult whole;
+            REQUIRE(ccm::run_pipeline(image.view(), options, whole).ok());
+            for (int threads : kThreadCounts) {
+                ccm::PipelineOptions split = options;
+                split.fit_colors = false;
+                ccm::PipelineResult r;
+                REQUIRE(ccm::run_pipeline(image.view(), split, r).ok());
+                CHECK(r.fit.colors.empty());
+                split.threads = threads;
+                const ccm::Status st = ccm::fit_pipeline_colors(image.view(), split, r);
+                INFO(st.message);
+                REQUIRE(st.ok());
+                CHECK(r.coverage.pixel_face == whole.coverage.pixel_face);
+                CHECK(r.coverage.mixed_offsets == whole.coverage.mixed_offsets);
+                CHECK(r.coverage.mixed_faces == whole.coverage.mixed_faces);
+                CHECK(same_bits(r.coverage.mixed_areas, whole.coverage.mixed_areas));
+                CHECK(same_bits(r.fit.colors, whole.fit.colors));
+                CHECK(same_bits(r.fit.re, whole.fit.re));
+                CHECK(same_bits(r.nrms, whole.nrms));
+                CHECK(same_bits(r.nrms_rgb, whole.nrms_rgb));
+                CHECK(r.time_ms.total >= r.time_ms.colors);
+                REQUIRE(r.curve.size() == whole.curve.size());
+                for (std::size_t i = 0; i < r.curve.size(); ++i) {
+                    CHECK(same_bits(r.curve[i].fit.colors, whole.curve[i].fit.colors));
+                    CHECK(same_bits(r.curve[i].nrms, whole.curve[i].nrms));
+                }
+            }
+            CHECK(!whole.fit.colors.empty());
+        }
+    }
+}
+
+TEST_CASE("parallel: fit_pipeline_colors refuses an image that is not the run's and keeps the mesh", "[pipeline]") {
+    ccm::testing::SplitMix64 rng{20261222};
+    const ccm::Image image = random_picture(rng, 64, 48, 3);
+    ccm::PipelineOptions options;
+    options.fit_colors = false;
+    ccm::PipelineResult r;
+    REQUIRE(ccm::run_pipeline(image.view(), options, r).ok());
+    const ccm::PolygonMesh mesh = r.polygons;
+    const ccm::Image smaller = random_picture(rng, 63, 48, 3);
+    const ccm::Image gray = random_picture(rng, 64, 48, 1);
+    for (const ccm::Image* other : {&smaller, &gray}) {
+        const ccm::Status st = ccm::fit_pipeline_colors(other->view(), options, r);
+        CHECK(st.code == ccm::StatusCode::invalid_argument);
+        CHECK(st.message.find("not the one of the result") != std::string::npos);
+        CHECK(r.fit.colors.empty());
+        CHECK(r.coverage.pixel_face.empty());
+        CHECK(r.polygons.faces == mesh.faces);
+    }
+    // A fit that fails inside (a tiling tolerance below zero is refused by the coverage) leaves
+    // no colours behind either, and the mesh stays.
+    ccm::PipelineOptions bad = options;
+    bad.coverage.tiling_tolerance_px2 = -1.0;
+    const ccm::Status st = ccm::fit_pipeline_colors(image.view(), bad, r);
+    CHECK(!st.ok());
+    CHECK(st.message.rfind("coverage: ", 0) == 0);
+    CHECK(r.fit.colors.empty());
+    CHECK(r.polygons.faces == mesh.faces);
+    REQUIRE(ccm::fit_pipeline_colors(image.view(), options, r).ok());
+    CHECK(!r.fit.colors.empty());
 }
 
 TEST_CASE("parallel: the error objective's meshes are the same for 1, 2, 3 and 7 threads", "[threads][pipeline]") {

@@ -244,6 +244,41 @@ TEST_CASE("ccm run: a directory with a broken file", "[pipeline]") {
     std::system(("rm -rf '" + dir + "'").c_str());
 }
 
+TEST_CASE("ccm run: the same output bytes on 1, 2 and 3 threads (the overlay drawn beside the colours)",
+          "[pipeline][threads]") {
+    // On two threads or more `ccm run` draws the overlay on a thread of its own while the
+    // colours are fitted (a small photo); on one thread everything runs in order. A gray photo and
+    // a colour picture, small enough for the overlay to go beside the colours.
+    const std::string dir = ccm_test::make_temp_dir("beside");
+    ccm::Image colour;
+    REQUIRE(colour.resize(97, 70, 3, ccm::SampleType::u8).ok());
+    for (int y = 0; y < colour.height; ++y)
+        for (int x = 0; x < colour.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                colour.bytes[(static_cast<std::size_t>(y) * colour.width + x) * 3 + c] = static_cast<std::uint8_t>(
+                    (x - 2 * y > 10 * c ? 200 : 40) + ((x * 7 + y * 3 + c) % 13));
+    REQUIRE(ccm::write_image(colour.view(), dir + "/colour.png").ok());
+    for (const std::string& input : {std::string(CCM_SOURCE_DIR) + "/examples/data/camera.png", dir + "/colour.png"}) {
+        std::vector<std::uint8_t> first[4];
+        for (const int threads : {1, 2, 3}) {
+            const std::string out = dir + "/t" + std::to_string(threads);
+            const std::string cmd = std::string("'") + CCM_EXE + "' run '" + input + "' -o '" + out + "' -Q --threads " +
+                                    std::to_string(threads);
+            REQUIRE(std::system(cmd.c_str()) == 0);
+            const char* const suffixes[4] = {".off", ".svg", ".png", "-overlay.png"};
+            for (int k = 0; k < 4; ++k) {
+                std::vector<std::uint8_t> bytes;
+                REQUIRE(ccm::read_file(out + suffixes[k], bytes).ok());
+                CHECK(bytes.size() > 100);
+                INFO(input << suffixes[k] << " on " << threads << " threads");
+                if (threads == 1) first[k] = bytes;
+                else CHECK(bytes == first[k]);
+            }
+        }
+    }
+    std::system(("rm -rf '" + dir + "'").c_str());
+}
+
 TEST_CASE("ccm run DIR: --jobs keeps outputs and CSV order; --shard partitions the listing", "[pipeline]") {
     const std::string dir = ccm_test::make_temp_dir("jobs");
     for (int i = 0; i < 7; ++i) {

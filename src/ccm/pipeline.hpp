@@ -157,4 +157,15 @@ struct PipelineResult {
 /// graph or an angle bound, then coverage and colours as above.
 Status run_pipeline(const ImageView& image, const PipelineOptions& options, PipelineResult& result);
 
+/// The last step of run_pipeline on its own: the exact coverage and least-squares colours of
+/// result.polygons (and of every mesh of result.curve), exactly as run_pipeline computes them
+/// with fit_colors on. For a caller that ran run_pipeline with fit_colors = false and works with
+/// the mesh meanwhile (`ccm run` draws the overlay on another thread while the colours are
+/// fitted). `image` and `options` are the ones of that run (options.fit_colors is ignored);
+/// time_ms.colors is set and added to time_ms.total. Errors: invalid_argument when `image` is not
+/// the size and channel count of `result`; whatever the coverage or the fit returns (the stage is
+/// named). On failure the colours, the coverage and the nRMS of `result` are cleared, the mesh is
+/// kept.
+Status fit_pipeline_colors(const ImageView& image, const PipelineOptions& options, PipelineResult& result);
+
 }  // namespace ccm

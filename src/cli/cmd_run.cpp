@@ -362,10 +362,11 @@ void release_free_memory() {
 #endif
 }
 
-// Writes the outputs; releases r.coverage and the pictures as soon as they are written (the
+// Every output but the overlay: PREFIX.off, PREFIX.json and, with pictures, PREFIX.svg and
+// PREFIX.png (the reconstruction). Releases r.coverage once the reconstruction is drawn (the
 // peak memory of a run is here).
-Status write_outputs(const std::string& prefix, const std::string& path, const Image& img,
-                     PipelineResult& r, const RunConfig& cfg, const SegmentationScores* scores) {
+Status write_mesh_and_colours(const std::string& prefix, const std::string& path, PipelineResult& r,
+                              const RunConfig& cfg, const SegmentationScores* scores, int threads) {
     std::string text;
     Status st = write_off(r.polygons, text);
     if (!st) return st;
@@ -382,28 +383,89 @@ Status write_outputs(const std::string& prefix, const std::string& path, const I
     std::int32_t ow = 0, oh = 0;
     st = scaled_size(r.width, r.height, cfg.scale, cfg.pipeline.limits, ow, oh);
     if (!st) return st;
-    {
-        Image rec;
-        // At the image's size the pipeline's coverage is the one render_mesh would compute.
-        const bool same_size = ow == r.width && oh == r.height && r.coverage.width == ow && r.coverage.height == oh;
-        RenderOptions ropt;
-        ropt.threads = cfg.pipeline.threads;
-        st = same_size ? render_coverage(r.coverage, r.fit.colors, r.fit.channels, rec, ropt.threads)
-                       : render_mesh(r.polygons, r.width, r.height, r.fit.colors, r.fit.channels, ow, oh,
-                                     ropt, rec);
-        if (!st) return st;
-        r.coverage = Coverage{};
-        st = write_image(rec.view(), prefix + ".png", PngOptions{cfg.png_level, cfg.pipeline.threads});
-        if (!st) return st;
-    }
-    release_free_memory();
+    Image rec;
+    // At the image's size the pipeline's coverage is the one render_mesh would compute.
+    const bool same_size = ow == r.width && oh == r.height && r.coverage.width == ow && r.coverage.height == oh;
+    RenderOptions ropt;
+    ropt.threads = threads;
+    st = same_size ? render_coverage(r.coverage, r.fit.colors, r.fit.channels, rec, ropt.threads)
+                   : render_mesh(r.polygons, r.width, r.height, r.fit.colors, r.fit.channels, ow, oh, ropt, rec);
+    if (!st) return st;
+    r.coverage = Coverage{};
+    return write_image(rec.view(), prefix + ".png", PngOptions{cfg.png_level, threads});
+}
+
+// With pictures, PREFIX-overlay.png: the mesh over the photo. Needs the mesh alone.
+Status write_overlay(const std::string& prefix, const Image& img, const PolygonMesh& mesh, const RunConfig& cfg,
+                     int threads) {
+    if (!cfg.images) return Status::success();
     Image overlay;
     OverlayOptions oopt;
-    oopt.threads = cfg.pipeline.threads;
-    st = render_overlay(img.view(), r.polygons, oopt, overlay);
+    oopt.threads = threads;
+    Status st = render_overlay(img.view(), mesh, oopt, overlay);
     if (!st) return st;
-    return write_image(overlay.view(), prefix + "-overlay.png", PngOptions{cfg.png_level, cfg.pipeline.threads});
+    return write_image(overlay.view(), prefix + "-overlay.png", PngOptions{cfg.png_level, threads});
 }
+
+// Writes every output of a run, one after the other, on cfg.pipeline.threads threads.
+Status write_outputs(const std::string& prefix, const std::string& path, const Image& img,
+                     PipelineResult& r, const RunConfig& cfg, const SegmentationScores* scores) {
+    Status st = write_mesh_and_colours(prefix, path, r, cfg, scores, cfg.pipeline.threads);
+    if (!st || !cfg.images || r.fit.colors.empty()) return st;
+    release_free_memory();  // the reconstruction's buffers, before the overlay's
+    return write_overlay(prefix, img, r.polygons, cfg, cfg.pipeline.threads);
+}
+
+// Whether `ccm run` draws and writes the overlay on a thread of its own while the calling thread
+// fits the colours and writes the other outputs. After the merge the two need nothing of each
+// other, and on a small photo each keeps about one core busy (their parallel parts are short),
+// so side by side they finish sooner; every output has the same bytes
+// (docs/threads.md#the-overlay-beside-the-colours). Only with pictures, at least two threads and
+// one mesh (no curve, one objective), and only when the overlay and its PNG (3 bytes per pixel
+// for the RGB picture and up to as many for the PNG), held at the same time as the coverage, add
+// at most kMaxBesideBytes to the peak memory: a larger photo keeps the order one after the
+// other, in which the coverage is released before the overlay is drawn.
+bool overlay_beside(const RunConfig& cfg, const Image& img) {
+    constexpr std::size_t kMaxBesideBytes = std::size_t{8} << 20;
+    const std::size_t pixels = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+    return cfg.images && cfg.pipeline.threads >= 2 && cfg.pipeline.face_counts.empty() && !cfg.both_objectives &&
+           pixels <= kMaxBesideBytes / 6;
+}
+
+// write_overlay on a thread of its own (overlay_beside), on one thread. Joined by finish() or
+// else by the destructor, so that an exception on the calling thread (std::bad_alloc, caught by
+// run_one) never leaves a joinable std::thread behind.
+class OverlayBeside {
+public:
+    OverlayBeside() = default;
+    OverlayBeside(const OverlayBeside&) = delete;
+    OverlayBeside& operator=(const OverlayBeside&) = delete;
+    ~OverlayBeside() { finish(); }
+
+    /// `img`, `mesh` and `cfg` must stay unchanged until finish().
+    void start(const std::string& prefix, const Image& img, const PolygonMesh& mesh, const RunConfig& cfg) {
+        thread_ = std::thread([this, prefix, &img, &mesh, &cfg] {
+#if defined(__cpp_exceptions)
+            try {
+                status_ = write_overlay(prefix, img, mesh, cfg, 1);
+            } catch (const std::bad_alloc&) {  // would end the program on this thread
+                status_ = Status::error(StatusCode::limit_exceeded, "out of memory");
+            }
+#else
+            status_ = write_overlay(prefix, img, mesh, cfg, 1);
+#endif
+        });
+    }
+    /// Waits for the overlay; success when none was started.
+    Status finish() {
+        if (thread_.joinable()) thread_.join();
+        return status_;
+    }
+
+private:
+    std::thread thread_;
+    Status status_ = Status::success();
+};
 
 // printf into a string (the report of an image is printed as one piece, in order, also with
 // --jobs).
@@ -575,7 +637,16 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
         f.objective = MergeObjective::faithful;
         st = run_pipeline(img.view(), f, faithful);
     }
-    if (st) st = run_pipeline(img.view(), cfg.pipeline, r);
+    const bool beside = st && overlay_beside(cfg, img);
+    PipelineOptions options = cfg.pipeline;
+    if (beside) options.fit_colors = false;  // fitted below, beside the overlay
+    if (st) st = run_pipeline(img.view(), options, r);
+    OverlayBeside overlay;
+    if (st && beside) {
+        overlay.start(prefix, img, r.polygons, cfg);
+        options.threads = cfg.pipeline.threads - 1;  // one thread is the overlay's
+        st = fit_pipeline_colors(img.view(), options, r);
+    }
     SegmentationScores scores;
     const bool scored = !cfg.gt_path.empty();
     // The metrics and the explorer page read r.coverage, which write_outputs releases.
@@ -586,7 +657,10 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
         if (st) st = write_file(cfg.html_path, page);
     }
     release_free_memory();  // the pipeline's scratch, before the pictures
-    if (st) st = write_outputs(prefix, path, img, r, cfg, scored ? &scores : nullptr);
+    if (st && beside) st = write_mesh_and_colours(prefix, path, r, cfg, scored ? &scores : nullptr, options.threads);
+    else if (st) st = write_outputs(prefix, path, img, r, cfg, scored ? &scores : nullptr);
+    const Status overlay_written = overlay.finish();
+    if (st) st = overlay_written;
     if (st && !r.curve.empty())
         st = write_curve_outputs(prefix, path, img, r, cfg.both_objectives ? &faithful : nullptr, cfg);
     if (!cfg.csv_path.empty()) o.csv_row = csv_row(path, st ? &r : nullptr, st);

@@ -377,6 +377,18 @@ Status check_meshes(const PipelineOptions& options, PipelineResult& result) {
     return Status::success();
 }
 
+// The gray image: LSD's input and the reference for the gray nRMS (the authors' program reads the
+// image as 8-bit gray). A one-channel image is its own gray image (to_gray would copy it sample
+// for sample): no copy, one byte per pixel less for the whole run; else it is made in `gray`.
+Status gray_of(const ImageView& image, Image& gray, ImageView& view) {
+    view = image;
+    if (image.channels == 1) return Status::success();
+    const Status st = to_gray(image, gray);
+    if (!st) return stage_error("gray", st);
+    view = gray.view();
+    return Status::success();
+}
+
 // The steps of run_pipeline, into a fresh `result`.
 Status run_steps(const ImageView& image, const PipelineOptions& options, PipelineResult& result) {
     const Clock::time_point t_start = Clock::now();
@@ -386,16 +398,10 @@ Status run_steps(const ImageView& image, const PipelineOptions& options, Pipelin
     result.height = image.height;
     result.channels = image.channels;
 
-    // Gray image: LSD's input and the reference for the gray nRMS (the authors' program reads the
-    // image as 8-bit gray).
-    // A one-channel image is its own gray image (to_gray would copy it sample for sample): no
-    // copy, one byte per pixel less for the whole run.
     Image gray;
-    if (image.channels != 1) {
-        st = to_gray(image, gray);
-        if (!st) return stage_error("gray", st);
-    }
-    const ImageView gray_view = image.channels == 1 ? image : gray.view();
+    ImageView gray_view;
+    st = gray_of(image, gray, gray_view);
+    if (!st) return st;
 
     st = lsd_stage(image, gray_view, options, result);
     if (st && options.method == Method::voronoi) {
@@ -419,6 +425,37 @@ bool validate_by_default() {
 #else
     return true;
 #endif
+}
+
+Status fit_pipeline_colors(const ImageView& image, const PipelineOptions& options, PipelineResult& result) {
+    Status st = check_view(image, options.limits, "image");
+    if (!st) return st;
+    if (image.width != result.width || image.height != result.height || image.channels != result.channels)
+        return Status::error(StatusCode::invalid_argument,
+                             "colors: the image (" + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                 ", " + std::to_string(image.channels) + " channels) is not the one of the result (" +
+                                 std::to_string(result.width) + "x" + std::to_string(result.height) + ", " +
+                                 std::to_string(result.channels) + " channels)");
+    Image gray;
+    ImageView gray_view;
+    st = gray_of(image, gray, gray_view);
+    PipelineOptions fit = options;
+    fit.fit_colors = true;
+    if (st) st = fit_stage(image, gray_view, fit, result);
+    if (!st) {  // nothing half-fitted is left behind
+        result.coverage = Coverage{};
+        result.fit = ColorFit{};
+        result.nrms = 0.0;
+        result.nrms_rgb = -1.0;
+        for (CurvePoint& c : result.curve) {
+            c.fit = ColorFit{};
+            c.nrms = 0.0;
+            c.nrms_rgb = -1.0;
+        }
+        return st;
+    }
+    result.time_ms.total += result.time_ms.colors;
+    return Status::success();
 }
 
 Status run_pipeline(const ImageView& image, const PipelineOptions& given, PipelineResult& result) {
