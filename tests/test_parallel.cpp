@@ -13,6 +13,7 @@
 #include "ccm/render.hpp"
 #include "support/rng.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -107,6 +108,34 @@ TEST_CASE("parallel: LSD gives the same segments and regions for 1, 2, 3 and 7 t
             CHECK(region.labels == first_region.labels);
         }
         CHECK(!first.empty());
+    }
+}
+
+TEST_CASE("parallel: LSD's segment budget keeps the same first segments for 1, 2, 3 and 7 threads", "[threads][lsd]") {
+    // With two threads or more the candidates are validated on a thread of their own and the
+    // meaningful ones counted afterwards: the budget must still keep the first max_segments, in
+    // detection order, with their regions only.
+    for (const ccm::Image& image : test_images()) {
+        ccm::LsdOptions options;
+        std::vector<ccm::Segment> all;
+        REQUIRE(ccm::detect_segments(image.view(), options, all).ok());
+        if (all.size() < 4) continue;
+        options.limits.max_segments = static_cast<std::int64_t>(all.size() / 2);
+        const std::vector<ccm::Segment> first_half(all.begin(), all.begin() + options.limits.max_segments);
+        ccm::LsdRegionImage first_region;
+        for (int threads : kThreadCounts) {
+            options.threads = threads;
+            std::vector<ccm::Segment> segments;
+            ccm::LsdRegionImage region;
+            ccm::LsdWorkspace workspace;
+            const ccm::Status st = ccm::detect_segments(image.view(), options, segments, workspace, &region);
+            CHECK(st.code == ccm::StatusCode::budget_exhausted);
+            CHECK(same_segments(segments, first_half));
+            const std::int32_t most = *std::max_element(region.labels.begin(), region.labels.end());
+            CHECK(most == options.limits.max_segments);
+            if (threads == 1) first_region = region;
+            else CHECK(region.labels == first_region.labels);
+        }
     }
 }
 

@@ -9,9 +9,17 @@
 
 #include "ccm/core.hpp"
 
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <utility>
+#include <vector>
 
 namespace ccm {
 
@@ -136,22 +144,143 @@ Thresholds thresholds_of(const LsdOptions& o, std::int32_t w, std::int32_t h) {
     return t;
 }
 
-// One candidate from a free seed (Algorithm 1's loop body): grow its region (§3), approximate
-// it by a rectangle (§4), refine the rectangle (§4.3), improve it and compute its NFA (§5).
-// True when it is meaningful (-log10 NFA > log_eps); `rect` and `log_nfa` are then the segment.
-// Pixels of a rejected region stay used: they cannot seed again (docs/lsd.md#the-main-loop).
+// One candidate from a free seed (Algorithm 1's loop body, before the validation): grow its
+// region (§3), approximate it by a rectangle (§4) and refine the rectangle (§4.3). True when
+// there is a rectangle to validate. Pixels of a rejected region stay used: they cannot seed
+// again (docs/lsd.md#the-main-loop).
 bool candidate_from_seed(const lsd::Field& f, lsd::Pixel seed, const Thresholds& t,
-                         const LsdOptions& o, lsd::Region& reg, std::vector<double>& log_gamma,
-                         lsd::Rect& rect, double& log_nfa) {
+                         const LsdOptions& o, lsd::Region& reg, lsd::Rect& rect) {
     using namespace lsd;
     const Dir sum_dir = region_grow(f, seed, t.prec, t.cos_prec, reg);
     if (static_cast<double>(reg.size()) < t.min_reg_size) return false;
     const double region_angle = std::atan2(sum_dir.s, sum_dir.c);
     rect = region_to_rect(f, reg, region_angle, t.prec, t.p);
-    if (!refine_rectangle(f, reg, t.prec, t.p, o.density_threshold, rect)) return false;
-    log_nfa = rect_improve(f, rect, t.log_nt, o.log_eps, log_gamma);
-    return log_nfa > o.log_eps;
+    return refine_rectangle(f, reg, t.prec, t.p, o.density_threshold, rect);
 }
+
+// A candidate of the seed loop, waiting for or past its validation (§5: the rectangle's
+// improvement and its -log10 NFA).
+struct Candidate {
+    lsd::Rect rect;
+    double log_nfa = 0.0;
+    std::size_t region_end = 0;  // end of its pixels in the list of region pixels (labels only)
+};
+
+// The candidates of one detection in seed order, in chunks that never move once allocated: the
+// seed loop appends while the validation thread works on the ones already published. The table
+// of chunks is sized once for the most candidates there can be (one per seed), so that it never
+// moves either.
+class CandidateList {
+public:
+    explicit CandidateList(std::size_t most) : chunks_(most / kChunk + 1) {}
+    Candidate& operator[](std::size_t i) { return chunks_[i / kChunk][i % kChunk]; }
+    Candidate& append() {
+        if (size_ % kChunk == 0) chunks_[size_ / kChunk].reset(new Candidate[kChunk]);
+        return (*this)[size_++];
+    }
+    std::size_t size() const { return size_; }
+
+private:
+    static constexpr std::size_t kChunk = 256;
+    std::vector<std::unique_ptr<Candidate[]>> chunks_;
+    std::size_t size_ = 0;
+};
+
+// Candidate c validated (§5): its rectangle improved and its -log10 NFA.
+void validate(const lsd::Field& f, const Thresholds& t, const LsdOptions& o, Candidate& c,
+              std::vector<double>& log_gamma) {
+    c.log_nfa = lsd::rect_improve(f, c.rect, t.log_nt, o.log_eps, log_gamma);
+}
+
+// The validation of the candidates on a thread of its own while the seed loop goes on
+// (LsdOptions::threads >= 2). It reads only the scaled image (the NFA counts the aligned pixels
+// of a rectangle, taken or not: Field::dir_without_marks) and its own lnΓ table, never the marks
+// the loop writes, so every candidate gets the result the loop would compute itself, whatever
+// the timing
+// (docs/lsd.md#the-main-loop). The loop publishes each candidate once it is complete; the
+// thread sleeps only when it has validated every published one, and is woken kBatch
+// candidates later, so that a wake-up (a system call) comes once per batch, not per candidate.
+class ValidationThread {
+public:
+    ValidationThread(const lsd::Field& f, const Thresholds& t, const LsdOptions& o, CandidateList& list)
+        : f_(f), t_(t), o_(o), list_(list), thread_([this] { run(); }) {}
+    ValidationThread(const ValidationThread&) = delete;
+    ValidationThread& operator=(const ValidationThread&) = delete;
+    ~ValidationThread() { stop(); }  // also when the seed loop throws (std::bad_alloc)
+
+    /// Candidates [0, count) are complete: the thread may validate them.
+    void publish(std::size_t count) {
+        published_.store(count);
+        if (count >= wake_at_.load()) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            wake_.notify_one();
+        }
+    }
+    /// Every candidate published is validated once this returns. With exceptions, one thrown on
+    /// the thread (std::bad_alloc from its lnΓ table) is rethrown here, after the join.
+    void finish() {
+        stop();
+#if defined(__cpp_exceptions)
+        if (failure_) std::rethrow_exception(failure_);
+#endif
+    }
+
+private:
+    static constexpr std::size_t kBatch = 32;
+
+    void stop() {
+        if (!thread_.joinable()) return;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            finished_ = true;
+            wake_.notify_one();
+        }
+        thread_.join();
+    }
+    void run() {
+#if defined(__cpp_exceptions)
+        try {
+            validate_all();
+        } catch (...) {  // would end the program on this thread
+            failure_ = std::current_exception();
+        }
+#else
+        validate_all();
+#endif
+    }
+    void validate_all() {
+        std::vector<double> log_gamma;  // this thread's own memo of lnΓ
+        std::size_t done = 0;
+        for (;;) {
+            for (const std::size_t ready = published_.load(); done < ready; ++done)
+                validate(f_, t_, o_, list_[done], log_gamma);
+            std::unique_lock<std::mutex> lock(mutex_);
+            // Sleep until kBatch more are published or the loop is over. wake_at_ is stored
+            // before published_ is read again, and publish() stores published_ before it reads
+            // wake_at_ (both sequentially consistent): one of the two sees the other's store, so
+            // no wake-up is lost.
+            wake_at_.store(done + kBatch);
+            while (published_.load() < done + kBatch && !finished_) wake_.wait(lock);
+            wake_at_.store(kNever);
+            if (finished_ && published_.load() == done) return;
+        }
+    }
+
+    static constexpr std::size_t kNever = ~std::size_t{0};
+    const lsd::Field& f_;
+    const Thresholds& t_;
+    const LsdOptions& o_;
+    CandidateList& list_;
+    std::atomic<std::size_t> published_{0};
+    std::atomic<std::size_t> wake_at_{kNever};
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    bool finished_ = false;  // under mutex_
+#if defined(__cpp_exceptions)
+    std::exception_ptr failure_;
+#endif
+    std::thread thread_;  // last: started once everything above is constructed
+};
 
 // A rectangle of the scaled image as a segment of the input image, in LSD's centre-origin frame:
 // the gradient of pixel (x, y) sits at (x + 0.5, y + 0.5) of the scaled image.
@@ -204,9 +333,37 @@ void prefetch_seed(const lsd::Field& f, lsd::Pixel p) {
 #endif
 }
 
+// The meaningful candidates (-log10 NFA > log_eps), in seed order, appended to `segments` and
+// labelled in `labels` when not null (region_pixels holds every candidate's pixels then).
+// budget_exhausted beyond limits.max_segments, with the first max_segments kept.
+Status keep_meaningful(CandidateList& candidates, const std::vector<lsd::Pixel>& region_pixels,
+                       const LsdOptions& o, std::size_t sw, std::vector<Segment>& segments,
+                       std::vector<std::int32_t>* labels) {
+    std::size_t region_begin = 0;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        const Candidate& c = candidates[i];
+        const std::size_t region_end = c.region_end;
+        const std::size_t begin = std::exchange(region_begin, region_end);
+        if (!(c.log_nfa > o.log_eps)) continue;
+        if (static_cast<std::int64_t>(segments.size()) >= o.limits.max_segments)
+            return Status::error(StatusCode::budget_exhausted,
+                                 "lsd: stopped at " + std::to_string(segments.size()) +
+                                     " segments (limits.max_segments)");
+        segments.push_back(to_segment(c.rect, c.log_nfa, o));
+        if (labels) {
+            const std::int32_t label = static_cast<std::int32_t>(segments.size());
+            for (std::size_t k = begin; k < region_end; ++k) {
+                const lsd::Pixel q = region_pixels[k];
+                (*labels)[static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x)] = label;
+            }
+        }
+    }
+    return Status::success();
+}
+
 // The loop over the seeds in pseudo-order (§2.5), run by run of the seed list: every free seed
-// gives a candidate, the meaningful ones are appended to `segments` (and labelled in `labels`
-// when not null). budget_exhausted beyond limits.max_segments, with the first max_segments kept.
+// gives a candidate, validated on a thread of its own (ValidationThread) with two threads or
+// more, else right away; then the meaningful ones are kept (keep_meaningful).
 Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& o,
                     lsd::Buffers& ws, std::vector<Segment>& segments,
                     std::vector<std::int32_t>* labels) {
@@ -215,9 +372,12 @@ Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& 
     constexpr std::size_t kPrefetchAhead = 12;
     const SeedList list{ws.order.data(), ws.order.size(), ws.seed_runs.data(), ws.seed_runs.size(),
                         SeedKeys(f.height)};
+    CandidateList candidates(list.size);
+    std::vector<Pixel> region_pixels;  // labels only: every candidate's region, one after another
+    std::unique_ptr<ValidationThread> validation;
+    if (o.threads >= 2) validation.reset(new ValidationThread(f, t, o, candidates));
     Region reg(ws.region);
     Rect rect;
-    double log_nfa = 0.0;
     std::size_t oi = 0;
     for (std::size_t r = 0; r < list.run_count; ++r) {
         const std::uint64_t high = list.runs[r].high;
@@ -228,20 +388,17 @@ Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& 
             // little ahead.
             if (oi + kPrefetchAhead < list.size) prefetch_seed(f, list.pixel(r, oi + kPrefetchAhead));
             if (f.used[s]) continue;
-            if (!candidate_from_seed(f, seed, t, o, reg, ws.log_gamma, rect, log_nfa)) continue;
-            if (static_cast<std::int64_t>(segments.size()) >= o.limits.max_segments)
-                return Status::error(StatusCode::budget_exhausted,
-                                     "lsd: stopped at " + std::to_string(segments.size()) +
-                                         " segments (limits.max_segments)");
-            segments.push_back(to_segment(rect, log_nfa, o));
-            if (labels) {
-                const std::int32_t label = static_cast<std::int32_t>(segments.size());
-                for (const Pixel& q : reg)
-                    (*labels)[static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x)] = label;
-            }
+            if (!candidate_from_seed(f, seed, t, o, reg, rect)) continue;
+            if (labels) region_pixels.insert(region_pixels.end(), reg.begin(), reg.end());
+            Candidate& c = candidates.append();
+            c.rect = rect;
+            c.region_end = region_pixels.size();
+            if (validation) validation->publish(candidates.size());
+            else validate(f, t, o, c, ws.log_gamma);
         }
     }
-    return Status::success();
+    if (validation) validation->finish();
+    return keep_meaningful(candidates, region_pixels, o, sw, segments, labels);
 }
 
 }  // namespace
@@ -293,6 +450,7 @@ Status detect_segments(const ImageView& image, const LsdOptions& o, std::vector<
         f.used = ws.used.data();
         f.width = w;
         f.height = h;
+        f.rho = t.rho;
         if (color) {
             f.stored_dir = ws.color_dir.data();
             f.stored_norm = ws.color_norm.data();

@@ -278,12 +278,28 @@ struct Field {
     const Dir* stored_dir = nullptr;
     const double* stored_norm = nullptr;
 
+    /// Gradient norm threshold (paper §2.3): a pixel whose norm is at most rho has no angle.
+    double rho = 0.0;
+
     /// Level-line direction of pixel j (y * width + x); (0, 0) when its angle is undefined (a
     /// small gradient, the last row or column: marked 2, and never read past the image).
     Dir dir(std::size_t j) const {
         if (used[j] == 2) return {0.0, 0.0};
         if (stored_dir) return stored_dir[j];
         return gradient_at(image, j, static_cast<std::size_t>(width)).dir;
+    }
+    /// dir of pixel (x, y), the same value, without reading the marks: for the validation of the
+    /// candidates, which may run on a thread of its own while region growing writes the marks
+    /// (docs/threads.md#what-runs-in-parallel). Undefined exactly where the marks say 2: the
+    /// last row or column, or a norm of at most rho, decided on the same bits as mark_rows
+    /// decided it; the stored colour field is (0, 0) there already.
+    Dir dir_without_marks(std::size_t x, std::size_t y) const {
+        const std::size_t sw = static_cast<std::size_t>(width);
+        const std::size_t j = y * sw + x;
+        if (stored_dir) return stored_dir[j];
+        if (x + 1 >= sw || y + 1 >= static_cast<std::size_t>(height)) return {0.0, 0.0};
+        const Gradient g = gradient_at(image, j, sw);
+        return g.norm > rho ? g.dir : Dir{0.0, 0.0};
     }
     /// Gradient norm of a pixel with a defined angle.
     double norm(std::size_t j) const {

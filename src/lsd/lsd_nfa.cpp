@@ -150,7 +150,6 @@ int rect_count(const Field& f, const Rect& r, const double* prec, int m, int* k)
         k[j] = 0;
     }
     int n = 0;
-    const std::size_t sw = static_cast<std::size_t>(f.width);
     const double y_limit = static_cast<double>(f.height - 1);
     for (double xd = x_lo; xd <= x_hi; xd += 1.0) {
         double ylo, yhi;
@@ -164,13 +163,13 @@ int rect_count(const Field& f, const Rect& r, const double* prec, int m, int* k)
         if (m == 1 && all_dot) {
             int kk = 0;
             for (int y = ya; y <= yb; ++y) {
-                const Dir d = f.dir(static_cast<std::size_t>(y) * sw + x);
+                const Dir d = f.dir_without_marks(x, static_cast<std::size_t>(y));
                 kk += (d.c * r.dx + d.s * r.dy >= cos_prec[0]) ? 1 : 0;
             }
             k[0] += kk;
         } else {
             for (int y = ya; y <= yb; ++y) {
-                const Dir d = f.dir(static_cast<std::size_t>(y) * sw + x);
+                const Dir d = f.dir_without_marks(x, static_cast<std::size_t>(y));
                 const double dot = d.c * r.dx + d.s * r.dy;
                 for (int j = 0; j < m; ++j) {
                     if (dot_test[j])
