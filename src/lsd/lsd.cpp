@@ -158,18 +158,33 @@ bool candidate_from_seed(const lsd::Field& f, lsd::Pixel seed, const Thresholds&
     return refine_rectangle(f, reg, t.prec, t.p, o.density_threshold, rect);
 }
 
-// A candidate of the seed loop, waiting for or past its validation (§5: the rectangle's
-// improvement and its -log10 NFA).
+// A rectangle of the scaled image as a segment of the input image, in LSD's centre-origin frame:
+// the gradient of pixel (x, y) sits at (x + 0.5, y + 0.5) of the scaled image.
+Segment to_segment(const lsd::Rect& rect, double log_nfa, const LsdOptions& o) {
+    Segment seg;
+    seg.a = {rect.x1 + 0.5, rect.y1 + 0.5};
+    seg.b = {rect.x2 + 0.5, rect.y2 + 0.5};
+    seg.width = rect.width;
+    if (o.scale != 1.0) {
+        seg.a = {seg.a.x / o.scale, seg.a.y / o.scale};
+        seg.b = {seg.b.x / o.scale, seg.b.y / o.scale};
+        seg.width /= o.scale;
+    }
+    seg.p = rect.p;
+    seg.log_nfa = log_nfa;
+    return seg;
+}
+
+// A candidate of the seed loop: its refined rectangle, waiting for its validation (§5).
 struct Candidate {
     lsd::Rect rect;
-    double log_nfa = 0.0;
-    std::size_t region_end = 0;  // end of its pixels in the list of region pixels (labels only)
 };
 
 // The candidates of one detection in seed order, in chunks that never move once allocated: the
-// seed loop appends while the validation thread works on the ones already published. The table
-// of chunks is sized once for the most candidates there can be (one per seed), so that it never
-// moves either.
+// seed loop appends while the validation works on the ones already handed over, and frees each
+// chunk once all its candidates are validated, so that only a chunk or two are alive at a time.
+// The table of chunks is sized once for the most candidates there can be (one per seed), so
+// that it never moves either; the loop and the validation only ever touch different entries.
 class CandidateList {
 public:
     explicit CandidateList(std::size_t most) : chunks_(most / kChunk + 1) {}
@@ -179,6 +194,10 @@ public:
         return (*this)[size_++];
     }
     std::size_t size() const { return size_; }
+    /// Candidate i is validated and no longer needed; frees its chunk after the chunk's last.
+    void done_with(std::size_t i) {
+        if (i % kChunk == kChunk - 1) chunks_[i / kChunk].reset();
+    }
 
 private:
     static constexpr std::size_t kChunk = 256;
@@ -186,24 +205,45 @@ private:
     std::size_t size_ = 0;
 };
 
-// Candidate c validated (§5): its rectangle improved and its -log10 NFA.
-void validate(const lsd::Field& f, const Thresholds& t, const LsdOptions& o, Candidate& c,
-              std::vector<double>& log_gamma) {
-    c.log_nfa = lsd::rect_improve(f, c.rect, t.log_nt, o.log_eps, log_gamma);
+// What the validation makes, in detection order: the segments of the meaningful candidates
+// (-log10 NFA > log_eps), the first limits.max_segments of them, and each one's candidate number
+// (for the labels).
+struct Validated {
+    std::vector<Segment> segments;
+    std::vector<std::size_t> candidates;
+    bool over_budget = false;  // a meaningful candidate beyond limits.max_segments was left out
+};
+
+// Candidate i validated (§5: its rectangle improved, its -log10 NFA) and, when meaningful, its
+// segment appended to `out`.
+void validate(const lsd::Field& f, const Thresholds& t, const LsdOptions& o, CandidateList& list,
+              std::size_t i, std::vector<double>& log_gamma, Validated& out) {
+    lsd::Rect& rect = list[i].rect;
+    const double log_nfa = lsd::rect_improve(f, rect, t.log_nt, o.log_eps, log_gamma);
+    if (log_nfa > o.log_eps) {
+        if (static_cast<std::int64_t>(out.segments.size()) < o.limits.max_segments) {
+            out.segments.push_back(to_segment(rect, log_nfa, o));
+            out.candidates.push_back(i);
+        } else {
+            out.over_budget = true;
+        }
+    }
+    list.done_with(i);
 }
 
 // The validation of the candidates on a thread of its own while the seed loop goes on
 // (LsdOptions::threads >= 2). It reads only the scaled image (the NFA counts the aligned pixels
 // of a rectangle, taken or not: Field::dir_without_marks) and its own lnΓ table, never the marks
 // the loop writes, so every candidate gets the result the loop would compute itself, whatever
-// the timing
-// (docs/lsd.md#the-main-loop). The loop publishes each candidate once it is complete; the
-// thread sleeps only when it has validated every published one, and is woken kBatch
-// candidates later, so that a wake-up (a system call) comes once per batch, not per candidate.
+// the timing, and the candidates are taken in their order (docs/lsd.md#the-main-loop). The loop
+// publishes each candidate once it is complete; the thread sleeps only when it has validated
+// every published one, and is woken kBatch candidates later, so that a wake-up (a system call)
+// comes once per batch, not per candidate.
 class ValidationThread {
 public:
-    ValidationThread(const lsd::Field& f, const Thresholds& t, const LsdOptions& o, CandidateList& list)
-        : f_(f), t_(t), o_(o), list_(list), thread_([this] { run(); }) {}
+    ValidationThread(const lsd::Field& f, const Thresholds& t, const LsdOptions& o, CandidateList& list,
+                     Validated& out)
+        : f_(f), t_(t), o_(o), list_(list), out_(out), thread_([this] { run(); }) {}
     ValidationThread(const ValidationThread&) = delete;
     ValidationThread& operator=(const ValidationThread&) = delete;
     ~ValidationThread() { stop(); }  // also when the seed loop throws (std::bad_alloc)
@@ -217,7 +257,7 @@ public:
         }
     }
     /// Every candidate published is validated once this returns. With exceptions, one thrown on
-    /// the thread (std::bad_alloc from its lnΓ table) is rethrown here, after the join.
+    /// the thread (std::bad_alloc) is rethrown here, after the join.
     void finish() {
         stop();
 #if defined(__cpp_exceptions)
@@ -253,7 +293,7 @@ private:
         std::size_t done = 0;
         for (;;) {
             for (const std::size_t ready = published_.load(); done < ready; ++done)
-                validate(f_, t_, o_, list_[done], log_gamma);
+                validate(f_, t_, o_, list_, done, log_gamma, out_);
             std::unique_lock<std::mutex> lock(mutex_);
             // Sleep until kBatch more are published or the loop is over. wake_at_ is stored
             // before published_ is read again, and publish() stores published_ before it reads
@@ -271,6 +311,7 @@ private:
     const Thresholds& t_;
     const LsdOptions& o_;
     CandidateList& list_;
+    Validated& out_;  // the thread's own until the join
     std::atomic<std::size_t> published_{0};
     std::atomic<std::size_t> wake_at_{kNever};
     std::mutex mutex_;
@@ -281,23 +322,6 @@ private:
 #endif
     std::thread thread_;  // last: started once everything above is constructed
 };
-
-// A rectangle of the scaled image as a segment of the input image, in LSD's centre-origin frame:
-// the gradient of pixel (x, y) sits at (x + 0.5, y + 0.5) of the scaled image.
-Segment to_segment(const lsd::Rect& rect, double log_nfa, const LsdOptions& o) {
-    Segment seg;
-    seg.a = {rect.x1 + 0.5, rect.y1 + 0.5};
-    seg.b = {rect.x2 + 0.5, rect.y2 + 0.5};
-    seg.width = rect.width;
-    if (o.scale != 1.0) {
-        seg.a = {seg.a.x / o.scale, seg.a.y / o.scale};
-        seg.b = {seg.b.x / o.scale, seg.b.y / o.scale};
-        seg.width /= o.scale;
-    }
-    seg.p = rect.p;
-    seg.log_nfa = log_nfa;
-    return seg;
-}
 
 // The seed list (Buffers::order, seed_runs) as plain pointers, so that the seed loop keeps them
 // in registers.
@@ -333,37 +357,11 @@ void prefetch_seed(const lsd::Field& f, lsd::Pixel p) {
 #endif
 }
 
-// The meaningful candidates (-log10 NFA > log_eps), in seed order, appended to `segments` and
-// labelled in `labels` when not null (region_pixels holds every candidate's pixels then).
-// budget_exhausted beyond limits.max_segments, with the first max_segments kept.
-Status keep_meaningful(CandidateList& candidates, const std::vector<lsd::Pixel>& region_pixels,
-                       const LsdOptions& o, std::size_t sw, std::vector<Segment>& segments,
-                       std::vector<std::int32_t>* labels) {
-    std::size_t region_begin = 0;
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-        const Candidate& c = candidates[i];
-        const std::size_t region_end = c.region_end;
-        const std::size_t begin = std::exchange(region_begin, region_end);
-        if (!(c.log_nfa > o.log_eps)) continue;
-        if (static_cast<std::int64_t>(segments.size()) >= o.limits.max_segments)
-            return Status::error(StatusCode::budget_exhausted,
-                                 "lsd: stopped at " + std::to_string(segments.size()) +
-                                     " segments (limits.max_segments)");
-        segments.push_back(to_segment(c.rect, c.log_nfa, o));
-        if (labels) {
-            const std::int32_t label = static_cast<std::int32_t>(segments.size());
-            for (std::size_t k = begin; k < region_end; ++k) {
-                const lsd::Pixel q = region_pixels[k];
-                (*labels)[static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x)] = label;
-            }
-        }
-    }
-    return Status::success();
-}
-
 // The loop over the seeds in pseudo-order (§2.5), run by run of the seed list: every free seed
 // gives a candidate, validated on a thread of its own (ValidationThread) with two threads or
-// more, else right away; then the meaningful ones are kept (keep_meaningful).
+// more, else right away; the meaningful ones are appended to `segments` in detection order and
+// labelled in `labels` when not null. budget_exhausted beyond limits.max_segments, with the
+// first max_segments kept.
 Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& o,
                     lsd::Buffers& ws, std::vector<Segment>& segments,
                     std::vector<std::int32_t>* labels) {
@@ -373,9 +371,12 @@ Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& 
     const SeedList list{ws.order.data(), ws.order.size(), ws.seed_runs.data(), ws.seed_runs.size(),
                         SeedKeys(f.height)};
     CandidateList candidates(list.size);
-    std::vector<Pixel> region_pixels;  // labels only: every candidate's region, one after another
+    Validated validated;
+    // Labels only: every candidate's region, one after another, and where each one ends.
+    std::vector<Pixel> region_pixels;
+    std::vector<std::size_t> region_ends;
     std::unique_ptr<ValidationThread> validation;
-    if (o.threads >= 2) validation.reset(new ValidationThread(f, t, o, candidates));
+    if (o.threads >= 2) validation.reset(new ValidationThread(f, t, o, candidates, validated));
     Region reg(ws.region);
     Rect rect;
     std::size_t oi = 0;
@@ -389,16 +390,30 @@ Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& 
             if (oi + kPrefetchAhead < list.size) prefetch_seed(f, list.pixel(r, oi + kPrefetchAhead));
             if (f.used[s]) continue;
             if (!candidate_from_seed(f, seed, t, o, reg, rect)) continue;
-            if (labels) region_pixels.insert(region_pixels.end(), reg.begin(), reg.end());
-            Candidate& c = candidates.append();
-            c.rect = rect;
-            c.region_end = region_pixels.size();
+            if (labels) {
+                region_pixels.insert(region_pixels.end(), reg.begin(), reg.end());
+                region_ends.push_back(region_pixels.size());
+            }
+            candidates.append().rect = rect;
             if (validation) validation->publish(candidates.size());
-            else validate(f, t, o, c, ws.log_gamma);
+            else validate(f, t, o, candidates, candidates.size() - 1, ws.log_gamma, validated);
         }
     }
     if (validation) validation->finish();
-    return keep_meaningful(candidates, region_pixels, o, sw, segments, labels);
+    if (labels) {
+        for (std::size_t k = 0; k < validated.candidates.size(); ++k) {
+            const std::size_t c = validated.candidates[k];
+            const std::int32_t label = static_cast<std::int32_t>(k + 1);
+            for (std::size_t q = c == 0 ? 0 : region_ends[c - 1]; q < region_ends[c]; ++q)
+                (*labels)[static_cast<std::size_t>(region_pixels[q].y) * sw +
+                          static_cast<std::size_t>(region_pixels[q].x)] = label;
+        }
+    }
+    segments = std::move(validated.segments);
+    if (validated.over_budget)
+        return Status::error(StatusCode::budget_exhausted, "lsd: stopped at " + std::to_string(segments.size()) +
+                                                               " segments (limits.max_segments)");
+    return Status::success();
 }
 
 }  // namespace
