@@ -363,11 +363,12 @@ void release_free_memory() {
 }
 
 // Every output but the overlay: PREFIX.off, PREFIX.json and, with pictures, PREFIX.svg and
-// PREFIX.png (the reconstruction). Releases r.coverage once the reconstruction is drawn (the
-// peak memory of a run is here).
+// PREFIX.png (the reconstruction). `text` holds the OFF and then the SVG text; it is the
+// caller's, so that its buffer outlives this call (write_outputs). Releases r.coverage once the
+// reconstruction is drawn (the peak memory of a run is here).
 Status write_mesh_and_colours(const std::string& prefix, const std::string& path, PipelineResult& r,
-                              const RunConfig& cfg, const SegmentationScores* scores, int threads) {
-    std::string text;
+                              const RunConfig& cfg, const SegmentationScores* scores, int threads,
+                              std::string& text) {
     Status st = write_off(r.polygons, text);
     if (!st) return st;
     st = write_file(prefix + ".off", text);
@@ -379,7 +380,7 @@ Status write_mesh_and_colours(const std::string& prefix, const std::string& path
     if (!st) return st;
     st = write_file(prefix + ".svg", text);
     if (!st) return st;
-    text = std::string();
+    text.clear();
     std::int32_t ow = 0, oh = 0;
     st = scaled_size(r.width, r.height, cfg.scale, cfg.pipeline.limits, ow, oh);
     if (!st) return st;
@@ -407,10 +408,16 @@ Status write_overlay(const std::string& prefix, const Image& img, const PolygonM
     return write_image(overlay.view(), prefix + "-overlay.png", PngOptions{cfg.png_level, threads});
 }
 
-// Writes every output of a run, one after the other, on cfg.pipeline.threads threads.
+// Writes every output of a run, one after the other, on cfg.pipeline.threads threads. The
+// text buffer of the OFF and the SVG is kept until the overlay is written: it was allocated
+// last, at the top of the heap, and freeing it there would let free() hand the room the
+// reconstruction just left back to the system (glibc trims the top of the heap beyond its trim
+// threshold) right before the overlay takes it again, a page fault per 4 KiB (graffiti on one
+// thread: 25 ms for the overlay and its PNG instead of 19). release_free_memory decides instead.
 Status write_outputs(const std::string& prefix, const std::string& path, const Image& img,
                      PipelineResult& r, const RunConfig& cfg, const SegmentationScores* scores) {
-    Status st = write_mesh_and_colours(prefix, path, r, cfg, scores, cfg.pipeline.threads);
+    std::string text;
+    Status st = write_mesh_and_colours(prefix, path, r, cfg, scores, cfg.pipeline.threads, text);
     if (!st || !cfg.images || r.fit.colors.empty()) return st;
     release_free_memory();  // the reconstruction's buffers, before the overlay's
     return write_overlay(prefix, img, r.polygons, cfg, cfg.pipeline.threads);
@@ -657,7 +664,8 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
         if (st) st = write_file(cfg.html_path, page);
     }
     release_free_memory();  // the pipeline's scratch, before the pictures
-    if (st && beside) st = write_mesh_and_colours(prefix, path, r, cfg, scored ? &scores : nullptr, options.threads);
+    std::string text;
+    if (st && beside) st = write_mesh_and_colours(prefix, path, r, cfg, scored ? &scores : nullptr, options.threads, text);
     else if (st) st = write_outputs(prefix, path, img, r, cfg, scored ? &scores : nullptr);
     const Status overlay_written = overlay.finish();
     if (st) st = overlay_written;
