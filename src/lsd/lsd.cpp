@@ -175,22 +175,18 @@ Segment to_segment(const lsd::Rect& rect, double log_nfa, const LsdOptions& o) {
     return seg;
 }
 
-// A candidate of the seed loop: its refined rectangle, waiting for its validation (§5).
-struct Candidate {
-    lsd::Rect rect;
-};
-
-// The candidates of one detection in seed order, in chunks that never move once allocated: the
-// seed loop appends while the validation works on the ones already handed over, and frees each
-// chunk once all its candidates are validated, so that only a chunk or two are alive at a time.
-// The table of chunks is sized once for the most candidates there can be (one per seed), so
-// that it never moves either; the loop and the validation only ever touch different entries.
+// The candidates of one detection (their refined rectangles, waiting for the validation, §5) in
+// seed order, in chunks that never move once allocated: the seed loop appends while the
+// validation works on the ones already handed over, and frees each chunk once all its candidates
+// are validated, so that only a chunk or two are alive at a time. The table of chunks is sized
+// once for the most candidates there can be (one per seed), so that it never moves either; the
+// loop and the validation only ever touch different entries.
 class CandidateList {
 public:
     explicit CandidateList(std::size_t most) : chunks_(most / kChunk + 1) {}
-    Candidate& operator[](std::size_t i) { return chunks_[i / kChunk][i % kChunk]; }
-    Candidate& append() {
-        if (size_ % kChunk == 0) chunks_[size_ / kChunk].reset(new Candidate[kChunk]);
+    lsd::Rect& operator[](std::size_t i) { return chunks_[i / kChunk][i % kChunk]; }
+    lsd::Rect& append() {
+        if (size_ % kChunk == 0) chunks_[size_ / kChunk].reset(new lsd::Rect[kChunk]);
         return (*this)[size_++];
     }
     std::size_t size() const { return size_; }
@@ -201,7 +197,7 @@ public:
 
 private:
     static constexpr std::size_t kChunk = 256;
-    std::vector<std::unique_ptr<Candidate[]>> chunks_;
+    std::vector<std::unique_ptr<lsd::Rect[]>> chunks_;
     std::size_t size_ = 0;
 };
 
@@ -218,7 +214,7 @@ struct Validated {
 // segment appended to `out`.
 void validate(const lsd::Field& f, const Thresholds& t, const LsdOptions& o, CandidateList& list,
               std::size_t i, std::vector<double>& log_gamma, Validated& out) {
-    lsd::Rect& rect = list[i].rect;
+    lsd::Rect& rect = list[i];
     const double log_nfa = lsd::rect_improve(f, rect, t.log_nt, o.log_eps, log_gamma);
     if (log_nfa > o.log_eps) {
         if (static_cast<std::int64_t>(out.segments.size()) < o.limits.max_segments) {
@@ -394,7 +390,7 @@ Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& 
                 region_pixels.insert(region_pixels.end(), reg.begin(), reg.end());
                 region_ends.push_back(region_pixels.size());
             }
-            candidates.append().rect = rect;
+            candidates.append() = rect;
             if (validation) validation->publish(candidates.size());
             else validate(f, t, o, candidates, candidates.size() - 1, ws.log_gamma, validated);
         }
