@@ -396,10 +396,10 @@ Status write_mesh_and_colours(const std::string& prefix, const std::string& path
     return write_image(rec.view(), prefix + ".png", PngOptions{cfg.png_level, threads});
 }
 
-// With pictures, PREFIX-overlay.png: the mesh over the photo. Needs the mesh alone.
+// PREFIX-overlay.png: the mesh over the photo (with pictures only; the callers decide). Needs the
+// mesh alone.
 Status write_overlay(const std::string& prefix, const Image& img, const PolygonMesh& mesh, const RunConfig& cfg,
                      int threads) {
-    if (!cfg.images) return Status::success();
     Image overlay;
     OverlayOptions oopt;
     oopt.threads = threads;

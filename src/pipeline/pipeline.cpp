@@ -152,7 +152,6 @@ Status merge_error_objective(const ImageView& image, const PipelineOptions& opti
 // of a curve (the first count is `polygons` itself). Shared by both methods.
 Status fit_stage(const ImageView& image, const ImageView& gray_view, const PipelineOptions& options,
                  PipelineResult& result) {
-    if (!options.fit_colors) return Status::success();
     const Clock::time_point t0 = Clock::now();
     Status st = fit_mesh_colors(result.polygons, image, gray_view, options, result.coverage, result.fit,
                                 result.nrms, result.nrms_rgb);
@@ -412,7 +411,7 @@ Status run_steps(const ImageView& image, const PipelineOptions& options, Pipelin
         if (st) st = merge_stage(image, options, result);
         if (st) st = check_meshes(options, result);
     }
-    if (st) st = fit_stage(image, gray_view, options, result);  // 5. coverage and colours
+    if (st && options.fit_colors) st = fit_stage(image, gray_view, options, result);  // 5. coverage and colours
     result.time_ms.total = ms_since(t_start);
     return st;
 }
@@ -439,9 +438,7 @@ Status fit_pipeline_colors(const ImageView& image, const PipelineOptions& option
     Image gray;
     ImageView gray_view;
     st = gray_of(image, gray, gray_view);
-    PipelineOptions fit = options;
-    fit.fit_colors = true;
-    if (st) st = fit_stage(image, gray_view, fit, result);
+    if (st) st = fit_stage(image, gray_view, options, result);
     if (!st) {  // nothing half-fitted is left behind
         result.coverage = Coverage{};
         result.fit = ColorFit{};
