@@ -273,13 +273,14 @@ TEST_CASE("lsd: deterministic, workspace reuse changes nothing, region image con
         CHECK(s2[i].b == s3[i].b);
         CHECK(s2[i].log_nfa == s3[i].log_nfa);
     }
-    // Scratch memory is linear in the image size: 9 bytes per scaled pixel (the scaled image as
-    // doubles, the marks) and 4 per pixel with a defined angle (the pseudo-order), at most 13 per
-    // scaled pixel (240 x 160 for the larger image), plus small buffers.
+    // Scratch memory is linear in the image size (the bound per pixel is tested below); what
+    // is kept after a call is at most its peak, and clear() gives everything back.
     CHECK(ws.reserved_bytes() > 0);
-    CHECK(ws.reserved_bytes() <= 13 * 240 * 160 + 200000);
+    CHECK(ws.reserved_bytes() <= ws.peak_bytes());
+    CHECK(ws.peak_bytes() <= 11 * 240 * 160 + 200000);
     ws.clear();
     CHECK(ws.reserved_bytes() == 0);
+    CHECK(ws.peak_bytes() == 0);
     CHECK(region.width == static_cast<int>(std::ceil(141 * 0.8)));
     CHECK(region.height == static_cast<int>(std::ceil(96 * 0.8)));
     std::vector<int> count(s2.size() + 1, 0);
@@ -289,6 +290,24 @@ TEST_CASE("lsd: deterministic, workspace reuse changes nothing, region image con
         ++count[static_cast<std::size_t>(l)];
     }
     for (std::size_t i = 1; i < count.size(); ++i) CHECK(count[i] >= 2);
+}
+
+// Scratch memory per scaled pixel (docs/lsd.md#what-we-do-differently): the scaled image as
+// doubles (8 bytes), a bit of marks and 2 bytes of seed list per pixel with a defined angle,
+// plus buffers of a few rows. On strong noise nearly every pixel has a defined angle, so the
+// peak sits near the bound; a mark byte per pixel instead of a bit would exceed it by 0.875
+// bytes per pixel, four times the slack.
+TEST_CASE("lsd: peak scratch memory is 8 bytes and a bit per scaled pixel, and 2 per seed",
+          "[lsd]") {
+    SplitMix64 rng{2026};
+    GrayImage noise(600, 600, 0);
+    for (auto& v : noise.px) v = static_cast<std::uint8_t>(rng.next() >> 56);
+    std::vector<Segment> segs;
+    ccm::LsdWorkspace ws;
+    REQUIRE(ccm::detect_segments(noise.view(), LsdOptions{}, segs, ws).ok());
+    const double scaled = 480.0 * 480.0;
+    CHECK(static_cast<double>(ws.peak_bytes()) > 8.0 * scaled);
+    CHECK(static_cast<double>(ws.peak_bytes()) <= (8.0 + 1.0 / 8.0 + 2.0) * scaled + 50000.0);
 }
 
 TEST_CASE("lsd: invariants of the output on random images", "[lsd]") {

@@ -59,8 +59,10 @@ struct Buffers;          ///< implementation detail: the scratch buffers (src/ls
 struct WorkspaceAccess;  ///< implementation detail: how src/lsd/ reaches them
 }  // namespace lsd
 
-/// Scratch memory of the detector, kept between calls so that detecting segments in many images
-/// (or video frames) allocates only when an image is larger than any before. Opaque: its buffers
+/// Scratch memory of the detector. Its per-pixel buffers (the scaled image and the marks, most
+/// of it) are kept between calls, so that detecting segments in many images (or video frames)
+/// allocates them only when an image is larger than any before; the smaller buffers of single
+/// steps are given back when their step ends, which keeps the peak low (docs/lsd.md). Opaque: its buffers
 /// are an implementation detail. Not thread-safe: use one workspace per thread. Movable, not
 /// copyable.
 class LsdWorkspace {
@@ -72,9 +74,13 @@ public:
     LsdWorkspace(const LsdWorkspace&) = delete;
     LsdWorkspace& operator=(const LsdWorkspace&) = delete;
 
-    /// Bytes currently reserved by the scratch buffers (capacity, not size): after a call this is
-    /// the detector's peak heap use apart from the output vectors.
+    /// Bytes currently reserved by the scratch buffers (capacity, not size). A call gives back
+    /// the buffers of its early steps before the later ones allocate, so after it this is less
+    /// than peak_bytes().
     std::size_t reserved_bytes() const;
+    /// The most the scratch buffers reserved at once during the last call: the detector's peak
+    /// heap use apart from the output vectors and the candidate rectangles in flight.
+    std::size_t peak_bytes() const;
     /// Releases all scratch memory.
     void clear();
 

@@ -36,6 +36,8 @@ std::size_t LsdWorkspace::reserved_bytes() const {
     return buffers_ ? buffers_->reserved_bytes() : 0;
 }
 
+std::size_t LsdWorkspace::peak_bytes() const { return buffers_ ? buffers_->peak : 0; }
+
 void LsdWorkspace::clear() {
     if (buffers_) *buffers_ = lsd::Buffers{};
 }
@@ -341,7 +343,7 @@ void prefetch_seed(const lsd::Field& f, lsd::Pixel p) {
 #if defined(__GNUC__)
     const std::size_t sw = static_cast<std::size_t>(f.width);
     const std::size_t at = static_cast<std::size_t>(p.y) * sw + static_cast<std::size_t>(p.x);
-    __builtin_prefetch(f.used + at);
+    __builtin_prefetch(f.used.byte_of(at));
     if (f.image) {  // null for colour edges, whose field is stored
         __builtin_prefetch(f.image + at);
         if (p.y > 0) __builtin_prefetch(f.image + (at - sw));
@@ -384,7 +386,7 @@ Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& 
             // Seeds come in gradient order, i.e. scattered over the image: fetch a seed's data a
             // little ahead.
             if (oi + kPrefetchAhead < list.size) prefetch_seed(f, list.pixel(r, oi + kPrefetchAhead));
-            if (f.used[s]) continue;
+            if (f.used.taken(s)) continue;
             if (!candidate_from_seed(f, seed, t, o, reg, rect)) continue;
             if (labels) {
                 region_pixels.insert(region_pixels.end(), reg.begin(), reg.end());
@@ -436,14 +438,15 @@ Status detect_segments(const ImageView& image, const LsdOptions& o, std::vector<
     if (!st) return st;
 
     Buffers& ws = WorkspaceAccess::buffers(workspace);
+    ws.peak = 0;
     const bool color = o.color_gradient && image.channels >= 3;
     ScaledRows rows;
     ColorScaledRows color_rows;
     st = color ? color_rows.init(image, o, w, h) : rows.init(image, o, w, h, ws);
     if (!st) return st;
     if (!color) {  // a reused workspace keeps no colour field from an earlier call
-        ws.color_dir = {};
-        ws.color_norm = {};
+        release_buffer(ws.color_dir);
+        release_buffer(ws.color_norm);
     }
     LsdRegionImage labels;
     if (region) {
@@ -458,7 +461,7 @@ Status detect_segments(const ImageView& image, const LsdOptions& o, std::vector<
         else compute_gradient_and_order(rows, w, h, t.rho, o.n_bins, o.threads, ws);
         Field f;
         f.image = color ? nullptr : ws.image.data();
-        f.used = ws.used.data();
+        f.used = lsd::Marks(ws.used.data());
         f.width = w;
         f.height = h;
         f.rho = t.rho;
@@ -468,6 +471,11 @@ Status detect_segments(const ImageView& image, const LsdOptions& o, std::vector<
         }
         st = search_seeds(f, t, o, ws, found, region ? &labels.labels : nullptr);
     }
+    ws.note_peak();
+    // The next call makes its seed list again, after its sub-sampling: given back now, so that a
+    // reused workspace does not hold it through that step, which a fresh one would not.
+    release_buffer(ws.order);
+    release_buffer(ws.seed_runs);
     if (!st && st.code != StatusCode::budget_exhausted) return st;
     segments = std::move(found);
     if (region) *region = std::move(labels);

@@ -99,10 +99,12 @@ void compute_color_gradient_and_order(ColorScaledRows& rows, std::int32_t w, std
                                       double rho, int n_bins, Buffers& ws) {
     const std::size_t sw = static_cast<std::size_t>(w);
     const std::size_t n = sw * static_cast<std::size_t>(h);
-    // Every element is written below (the last column and row: undefined).
+    // Every element of the field is written below (the last column and row: undefined); the
+    // marks are set in zeroed bytes.
     ws.color_dir.resize(n);
     ws.color_norm.resize(n);
-    ws.used.resize(n);
+    ws.used.assign(Marks::bytes_for(n), 0);
+    const Marks marks(ws.used.data());
     std::vector<double> row_pair(6 * sw);
     double* r0[3] = {row_pair.data(), row_pair.data() + sw, row_pair.data() + 2 * sw};
     double* r1[3] = {row_pair.data() + 3 * sw, row_pair.data() + 4 * sw, row_pair.data() + 5 * sw};
@@ -125,23 +127,23 @@ void compute_color_gradient_and_order(ColorScaledRows& rows, std::int32_t w, std
             const bool def = norm > rho;
             ws.color_norm[at + x] = norm;
             ws.color_dir[at + x] = def ? d : Dir{0.0, 0.0};
-            ws.used[at + x] = def ? 0 : 2;
+            if (!def) marks.take(at + x);
             defined += def ? 1 : 0;
             max_grad = def && norm > max_grad ? norm : max_grad;
         }
         ws.color_dir[at + sw - 1] = {0.0, 0.0};  // the last column has no 2x2 square
         ws.color_norm[at + sw - 1] = 0.0;
-        ws.used[at + sw - 1] = 2;
+        marks.take(at + sw - 1);
         std::swap(r0, r1);
     }
     const std::size_t last = static_cast<std::size_t>(h - 1) * sw;
     for (std::size_t x = 0; x < sw; ++x) {
         ws.color_dir[last + x] = {0.0, 0.0};
         ws.color_norm[last + x] = 0.0;
-        ws.used[last + x] = 2;
+        marks.take(last + x);
     }
     Field f;
-    f.used = ws.used.data();
+    f.used = marks;
     f.width = w;
     f.height = h;
     f.stored_dir = ws.color_dir.data();

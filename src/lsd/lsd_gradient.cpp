@@ -7,7 +7,7 @@
 // (less dependence, which is why the paper chose it); it also makes the gradient cheap to
 // recompute from the scaled image, which is all that is stored (lsd_internal.hpp, Buffers).
 // Pixels whose gradient norm is at most rho = quant / sin(tau) cannot have a trustworthy angle:
-// their `used` mark is 2 (direction (0, 0)), so region growing never looks at them again.
+// they are marked from the start (Marks), so region growing never looks at them again.
 //
 // The pseudo-ordering is a counting sort into n_bins bins of equal width in [0, max norm], read
 // from the largest bin down; inside a bin, pixels stay in x-major order (x outer, y inner),
@@ -29,43 +29,58 @@ namespace ccm::lsd {
 
 namespace {
 
-// The marks of rows [y0, y1) (y1 <= h - 1): 2 for a pixel whose angle is undefined (norm <= rho,
-// or the last column, which has no 2x2 square), 0 otherwise. Returns the number of defined
-// pixels and their largest norm.
+// The marks of rows [y0, y1) (y1 <= h - 1), or-ed into zeroed bytes: set for a pixel whose
+// angle is undefined (norm <= rho, or the last column, which has no 2x2 square). Returns the
+// number of defined pixels and their largest norm. The bits are gathered in a register and
+// stored a byte at a time. y0 * w is a multiple of 8 (y0 is a multiple of kRowsPerBand), so
+// two bands never share a byte; only the last band shares one with the last row, which is
+// marked after the bands.
 std::size_t mark_rows(const double* image, std::int32_t w, std::int32_t y0, std::int32_t y1,
-                      double rho, std::uint8_t* used, double& max_grad) {
+                      double rho, std::uint8_t* marks, double& max_grad) {
     const std::size_t sw = static_cast<std::size_t>(w);
     max_grad = 0.0;
     std::size_t defined = 0;
+    std::size_t j = static_cast<std::size_t>(y0) * sw;
+    unsigned bits = 0;
+    auto put = [&](bool undefined) {
+        bits |= static_cast<unsigned>(undefined) << (j & 7);
+        if ((j & 7) == 7) {
+            marks[j >> 3] |= static_cast<std::uint8_t>(bits);
+            bits = 0;
+        }
+        ++j;
+    };
     for (std::int32_t y = y0; y < y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * sw;
-        std::uint8_t* us = used + row;
         for (std::int32_t x = 0; x + 1 < w; ++x) {
             const double norm = gradient_at(image, row + static_cast<std::size_t>(x), sw).norm;
             // Branch-free (the test is unpredictable on textures).
             const bool def = norm > rho;
-            us[x] = def ? 0 : 2;
+            put(!def);
             defined += def ? 1 : 0;
             max_grad = def && norm > max_grad ? norm : max_grad;
         }
-        us[w - 1] = 2;
+        put(true);
     }
+    if (j & 7) marks[j >> 3] |= static_cast<std::uint8_t>(bits);
     return defined;
 }
 
-// The scaled image into ws.image and the marks (the last row: 2, no 2x2 square), in bands of
+// The scaled image into ws.image and the marks (the last row: set, no 2x2 square), in bands of
 // kRowsPerBand rows on up to `threads` threads: first every row of the image, then the marks,
 // which read two rows. The bands' counts and maxima combine exactly in any order. Returns the
 // number of defined pixels and their largest norm.
 std::size_t scale_and_mark(const ScaledRows& rows, std::int32_t w, std::int32_t h, double rho,
                            int threads, Buffers& ws, double& max_grad) {
+    static_assert(detail::kRowsPerBand % 8 == 0, "a band of marks must start on a byte");
     const std::size_t sw = static_cast<std::size_t>(w);
     const std::size_t n = sw * static_cast<std::size_t>(h);
-    // Every element is written below, so a reused workspace needs no clearing pass.
+    // Every pixel of the image is written below, so a reused workspace needs no clearing pass
+    // for it; the marks are or-ed into zeroed bytes.
     ws.image.resize(n);
-    ws.used.resize(n);
+    ws.used.assign(Marks::bytes_for(n), 0);
     double* image = ws.image.data();
-    std::uint8_t* used = ws.used.data();
+    std::uint8_t* marks = ws.used.data();
     const std::size_t bands = detail::band_count(static_cast<std::size_t>(h));
     const std::size_t workers = detail::worker_count(threads, bands);
     if (ws.row_caches.size() < workers) ws.row_caches.resize(workers);
@@ -86,10 +101,10 @@ std::size_t scale_and_mark(const ScaledRows& rows, std::int32_t w, std::int32_t 
     detail::parallel_for(threads, bands, [&](std::size_t b, std::size_t) {
         const auto yy = band_rows(b, h - 1);
         if (yy.first < yy.second)
-            defined[b] = mark_rows(image, w, yy.first, yy.second, rho, used, band_max[b]);
+            defined[b] = mark_rows(image, w, yy.first, yy.second, rho, marks, band_max[b]);
     });
-    std::uint8_t* last = used + static_cast<std::size_t>(h - 1) * sw;
-    for (std::size_t x = 0; x < sw; ++x) last[x] = 2;
+    const Marks last_row(marks);
+    for (std::size_t j = static_cast<std::size_t>(h - 1) * sw; j < n; ++j) last_row.take(j);
     max_grad = 0.0;
     std::size_t total = 0;
     for (std::size_t b = 0; b < bands; ++b) {
@@ -135,7 +150,7 @@ void order_by_sort(const Field& f, double max_grad, std::size_t bins, std::size_
     for (std::int32_t y = 0; y + 1 < f.height; ++y) {
         for (std::int32_t x = 0; x + 1 < f.width; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * sw + static_cast<std::size_t>(x);
-            if (f.used[i]) continue;
+            if (f.used.taken(i)) continue;
             keyed.push_back({static_cast<std::uint64_t>(bin_rank(f.norm(i), max_grad, bins)),
                              keys.key(x, y)});
         }
@@ -168,7 +183,7 @@ void order_by_counting(const Field& f, double max_grad, std::size_t bins, std::s
         const std::size_t row = static_cast<std::size_t>(y) * sw;
         for (std::int32_t x = 0; x + 1 < f.width; ++x) {
             const std::size_t i = row + static_cast<std::size_t>(x);
-            if (f.used[i]) continue;
+            if (f.used.taken(i)) continue;
             ++count[bin_rank(f.norm(i), max_grad, bins) * highs + (keys.key(x, y) >> 16) + 1];
         }
     }
@@ -178,7 +193,7 @@ void order_by_counting(const Field& f, double max_grad, std::size_t bins, std::s
     for (std::int32_t x = 0; x + 1 < f.width; ++x) {
         for (std::int32_t y = 0; y + 1 < f.height; ++y) {
             const std::size_t i = static_cast<std::size_t>(y) * sw + static_cast<std::size_t>(x);
-            if (f.used[i]) continue;
+            if (f.used.taken(i)) continue;
             const std::uint64_t key = keys.key(x, y);
             const std::size_t c = bin_rank(f.norm(i), max_grad, bins) * highs + (key >> 16);
             order[count[c]++] = static_cast<std::uint16_t>(key & 0xFFFFu);
@@ -186,6 +201,9 @@ void order_by_counting(const Field& f, double max_grad, std::size_t bins, std::s
     }
     // Each bucket's offset has moved to its end.
     runs_from_bucket_ends(count, buckets, highs, ws.seed_runs);
+    // The counters are not needed again: given back before the search, which allocates.
+    ws.note_peak();
+    release_buffer(ws.bucket_start);
 }
 
 }  // namespace
@@ -210,9 +228,18 @@ void compute_gradient_and_order(const ScaledRows& rows, std::int32_t w, std::int
                                 double rho, int n_bins, int threads, Buffers& ws) {
     double max_grad = 0.0;
     const std::size_t defined = scale_and_mark(rows, w, h, rho, threads, ws, max_grad);
+    // The sub-sampling is done (`rows` is not used again): its filters and row caches, and the
+    // gray copy of a colour input, are given back before the seed list is made, so that they do
+    // not add to LSD's peak memory. A reused workspace makes them again, for far less time
+    // than the sub-sampling itself takes.
+    ws.note_peak();
+    release_buffer(ws.row_caches);
+    ws.plan_x = SamplingPlan();  // a fresh plan owns no memory
+    ws.plan_y = SamplingPlan();
+    release_buffer(ws.gray_image);
     Field f;
     f.image = ws.image.data();
-    f.used = ws.used.data();
+    f.used = Marks(ws.used.data());
     f.width = w;
     f.height = h;
     order_by_gradient(f, max_grad, defined, n_bins, ws);

@@ -11,6 +11,7 @@
 
 #include "ccm/lsd.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -196,6 +197,12 @@ struct DefaultInitAllocator : std::allocator<T> {
 template <typename T>
 using UninitVector = std::vector<T, DefaultInitAllocator<T>>;
 
+/// Gives a buffer's memory back (`v = {}` and clear() would keep the capacity).
+template <typename V>
+void release_buffer(V& v) {
+    V().swap(v);
+}
+
 }  // namespace lsd
 
 namespace lsd {
@@ -209,21 +216,23 @@ struct RowCache {
     std::vector<const double*> tap_rows;  // the rows of one output row's taps
 };
 
-/// Everything the detector allocates in proportion to the image, kept for the next call: what an
-/// LsdWorkspace holds (ccm/lsd.hpp keeps the type opaque).
+/// Everything the detector allocates in proportion to the image: what an LsdWorkspace holds
+/// (ccm/lsd.hpp keeps the type opaque). Kept for the next call, except what a step no longer
+/// needs while a later step allocates (the sub-sampling's buffers, the counting sort's
+/// counters), which is given back when the step ends.
 struct Buffers {
     // Input side: a few rows per thread (ScaledRows::Cursor).
     std::vector<RowCache> row_caches;  // one per worker thread
     SamplingPlan plan_x, plan_y;
     std::vector<Image> gray_image;  // 0 or 1 image: to_gray result for colour input
-    // Per scaled pixel, 9 bytes: the scaled image and the marks. The gradient, the level-line
-    // direction and the norm of a pixel are not stored but recomputed from its 2x2 square of the
-    // scaled image when needed (Field::dir, Field::norm): the same operations on the same
-    // doubles give the same bits, and storing them (24 bytes per pixel) is what made LSD's
-    // scratch memory about 20 bytes per input pixel. Both are written in full by
+    // Per scaled pixel, 8 bytes and a bit: the scaled image and the marks. The gradient, the
+    // level-line direction and the norm of a pixel are not stored but recomputed from its 2x2
+    // square of the scaled image when needed (Field::dir, Field::norm): the same operations on
+    // the same doubles give the same bits, and storing them (24 bytes per pixel) is what made
+    // LSD's scratch memory about 20 bytes per input pixel. The image is written in full by
     // compute_gradient_and_order before any read, hence not zeroed on resize.
-    UninitVector<double> image;          // the scaled image, row-major
-    UninitVector<std::uint8_t> used;     // 0 free, 1 taken by a region (USED), 2 undefined
+    UninitVector<double> image;        // the scaled image, row-major
+    std::vector<std::uint8_t> used;    // the marks (Marks), Marks::bytes_for(pixels) bytes
     // Colour edges only (LsdOptions::color_gradient): the stored gradient field (Field's
     // stored_dir and stored_norm), 24 bytes per scaled pixel; empty for the gray detector.
     UninitVector<Dir> color_dir;
@@ -239,6 +248,33 @@ struct Buffers {
     std::vector<double> log_gamma;         // lnΓ(i) for integer i, NaN = not computed yet
 
     std::size_t reserved_bytes() const;
+    /// The largest reserved_bytes() of the current call so far (LsdWorkspace::peak_bytes):
+    /// taken before each release and at the end, the points between which the buffers only grow.
+    std::size_t peak = 0;
+    void note_peak() { peak = std::max(peak, reserved_bytes()); }
+};
+
+/// The marks of the scaled pixels, one bit each (docs/lsd.md#what-we-do-differently): 0 for a
+/// free pixel, 1 for one that can no longer join a region, because a region took it (USED in the
+/// paper's §3) or because its angle is undefined (§2.3: a norm of at most rho, or the last row or
+/// column, which have no 2x2 square). The two reasons need not be told apart: region growing,
+/// the seed loop and the refinement only ask whether a pixel is free, and they release only
+/// pixels that a region took. Bit j & 7 of byte j >> 3 is pixel j = y * width + x.
+class Marks {
+public:
+    Marks() = default;
+    explicit Marks(std::uint8_t* bytes) : bytes_(bytes) {}
+    static std::size_t bytes_for(std::size_t pixels) { return (pixels + 7) / 8; }
+
+    bool taken(std::size_t j) const { return (bytes_[j >> 3] >> (j & 7)) & 1u; }
+    void take(std::size_t j) const { bytes_[j >> 3] |= static_cast<std::uint8_t>(1u << (j & 7)); }
+    void release(std::size_t j) const {
+        bytes_[j >> 3] &= static_cast<std::uint8_t>(~(1u << (j & 7)));
+    }
+    const std::uint8_t* byte_of(std::size_t j) const { return bytes_ + (j >> 3); }
+
+private:
+    std::uint8_t* bytes_ = nullptr;
 };
 
 /// The buffers of a workspace, for the files of src/lsd/ (LsdWorkspace's friend).
@@ -269,7 +305,7 @@ inline Gradient gradient_at(const double* image, std::size_t j, std::size_t stri
 /// The scaled image, its size and the marks: what the steps after the gradient read.
 struct Field {
     const double* image = nullptr;
-    std::uint8_t* used = nullptr;
+    Marks used;
     std::int32_t width = 0;
     std::int32_t height = 0;
 
@@ -281,18 +317,19 @@ struct Field {
     /// Gradient norm threshold (paper §2.3): a pixel whose norm is at most rho has no angle.
     double rho = 0.0;
 
-    /// Level-line direction of pixel j (y * width + x); (0, 0) when its angle is undefined (a
-    /// small gradient, the last row or column: marked 2, and never read past the image).
+    /// Level-line direction of pixel j (y * width + x), whose angle must be defined: a free
+    /// pixel, or one a region took (the marks cannot tell an undefined pixel from a taken one;
+    /// dir_without_marks can).
     Dir dir(std::size_t j) const {
-        if (used[j] == 2) return {0.0, 0.0};
         if (stored_dir) return stored_dir[j];
         return gradient_at(image, j, static_cast<std::size_t>(width)).dir;
     }
-    /// dir of pixel (x, y), the same value, without reading the marks: for the validation of the
-    /// candidates, which may run on a thread of its own while region growing writes the marks
-    /// (docs/threads.md#what-runs-in-parallel). Undefined exactly where the marks say 2: the
-    /// last row or column, or a norm of at most rho, decided on the same bits as mark_rows
-    /// decided it; the stored colour field is (0, 0) there already.
+    /// dir of pixel (x, y) for any pixel, (0, 0) where the angle is undefined, without reading
+    /// the marks: for the validation of the candidates, which counts every pixel of a rectangle
+    /// and may run on a thread of its own while region growing writes the marks
+    /// (docs/threads.md#what-runs-in-parallel). Undefined exactly where the marks were first set: the
+    /// last row or column, or a norm of at most rho, decided on the same bits as the marks
+    /// were; the stored colour field is (0, 0) there already.
     Dir dir_without_marks(std::size_t x, std::size_t y) const {
         const std::size_t sw = static_cast<std::size_t>(width);
         const std::size_t j = y * sw + x;

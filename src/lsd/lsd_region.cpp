@@ -26,7 +26,7 @@ Dir region_grow_by_angle(const Field& f, Pixel seed, double tol, Region& region)
     double theta = dir_angle(f.dir(s));
     double sx = std::cos(theta);
     double sy = std::sin(theta);
-    f.used[s] = 1;
+    f.used.take(s);
     const std::int32_t w = f.width, h = f.height;
     for (std::size_t i = 0; i < region.size(); ++i) {
         const Pixel p = region[i];
@@ -36,10 +36,10 @@ Dir region_grow_by_angle(const Field& f, Pixel seed, double tol, Region& region)
             for (std::int32_t yy = y0; yy <= y1; ++yy) {
                 const std::size_t j =
                     static_cast<std::size_t>(yy) * sw + static_cast<std::size_t>(xx);
-                if (f.used[j]) continue;
+                if (f.used.taken(j)) continue;
                 const double a = dir_angle(f.dir(j));
                 if (!is_aligned(a, theta, tol)) continue;
-                f.used[j] = 1;
+                f.used.take(j);
                 region.push_back({xx, yy});
                 sx += std::cos(a);
                 sy += std::sin(a);
@@ -70,12 +70,12 @@ Dir region_grow_by_dot(const Field& f, Pixel seed, double cos_tol, Region& regio
     const std::ptrdiff_t sw = w;
     const std::size_t s0 = static_cast<std::size_t>(seed.y) * static_cast<std::size_t>(w) +
                            static_cast<std::size_t>(seed.x);
-    std::uint8_t* used = f.used;
+    const Marks used = f.used;
     const Dir d0 = dir_of(s0);
     double sx = d0.c;
     double sy = d0.s;
     double thr = cos_tol * std::sqrt(sx * sx + sy * sy);
-    used[s0] = 1;
+    used.take(s0);
     // Offsets of the 8 neighbours in visiting order, and their (dx, dy).
     const std::ptrdiff_t offsets[8] = {-sw - 1, -1, sw - 1, -sw, sw, -sw + 1, 1, sw + 1};
     static constexpr std::int32_t kDx[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
@@ -92,10 +92,10 @@ Dir region_grow_by_dot(const Field& f, Pixel seed, double cos_tol, Region& regio
 #endif
             for (int k = 0; k < 8; ++k) {
                 const std::ptrdiff_t j = c + offsets[k];
-                if (used[j]) continue;  // taken, or undefined (2)
+                if (used.taken(static_cast<std::size_t>(j))) continue;  // taken, or undefined
                 const Dir d = dir_of(static_cast<std::size_t>(j));
                 if (!(d.c * sx + d.s * sy >= thr)) continue;
-                used[j] = 1;
+                used.take(static_cast<std::size_t>(j));
                 if (count == cap) px = grow_region(region, count, cap);
                 px[count++] = {p.x + kDx[k], p.y + kDy[k]};
                 sx += d.c;
@@ -110,10 +110,10 @@ Dir region_grow_by_dot(const Field& f, Pixel seed, double cos_tol, Region& regio
             for (std::int32_t yy = y0; yy <= y1; ++yy) {
                 const std::size_t j = static_cast<std::size_t>(yy) * static_cast<std::size_t>(w) +
                                       static_cast<std::size_t>(xx);
-                if (used[j]) continue;
+                if (used.taken(j)) continue;
                 const Dir d = dir_of(j);
                 if (!(d.c * sx + d.s * sy >= thr)) continue;
-                used[j] = 1;
+                used.take(j);
                 if (count == cap) px = grow_region(region, count, cap);
                 px[count++] = {xx, yy};
                 sx += d.c;
@@ -236,7 +236,7 @@ bool reduce_radius(const Field& f, Region& region, double region_angle, double p
             if (dist(xc, yc, q.x, q.y) <= rad) {
                 region[kept++] = q;
             } else {
-                f.used[static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x)] = 0;
+                f.used.release(static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x));
             }
         }
         region.truncate(kept);
@@ -263,7 +263,7 @@ bool refine_rectangle(const Field& f, Region& region, double prec, double p,
     int n = 0;
     for (const Pixel& q : region) {
         const std::size_t j = static_cast<std::size_t>(q.y) * sw + static_cast<std::size_t>(q.x);
-        f.used[j] = 0;
+        f.used.release(j);
         if (dist(seed.x, seed.y, q.x, q.y) < rect.width) {
             // Signed angle from the seed's direction to this pixel's, in (-pi, pi].
             const Dir dj = f.dir(j);

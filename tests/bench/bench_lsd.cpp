@@ -5,7 +5,7 @@
 // segments we match with both endpoints within 0.5 px (and the converse), the count difference,
 // (also the minimum and the median thread CPU time: on a shared machine those are steadier;
 // and the CPU time of the first, cold call on a fresh workspace),
-// and the scratch memory per megapixel of input (LsdWorkspace::reserved_bytes after the call).
+// and the scratch memory per megapixel of input (LsdWorkspace::peak_bytes of the call).
 //
 // usage: bench_lsd [DIR] [--repeats N]     (DIR defaults to CCM_SHARED_DIR/reference/lsd16)
 // Build with -O3 -DNDEBUG for figures worth quoting.
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
         const double mp = img.width * static_cast<double>(img.height) / 1e6;
         per_mp.push_back(med / mp);
         cpu_per_mp.push_back(cpu / mp);
-        const double bytes_mp = static_cast<double>(ws.reserved_bytes()) / mp / 1e6;
+        const double bytes_mp = static_cast<double>(ws.peak_bytes()) / mp / 1e6;
         if (has_ref) {
             const double fr = ccm::test_support::matched_fraction(ref, segs, 0.5);
             const double fo = ccm::test_support::matched_fraction(segs, ref, 0.5);
