@@ -447,6 +447,46 @@ TEST_CASE("PNG bytes are the same for every thread count at every level, and the
     CHECK(png.empty());
 }
 
+// write_image of a .png path writes the file as it is encoded, a group of bands at a time: the
+// file must be encode_png's bytes exactly, also across several groups (18 bands here: three
+// groups of 8, 8 and 2), for any thread count; options it refuses leave no file.
+TEST_CASE("write_image streams a PNG: the file has encode_png's bytes", "[io][png][file]") {
+    const std::string dir = ccm_test::make_temp_dir("io_stream");
+    std::uint64_t seed = 4242;
+    struct Shape {
+        std::int32_t w, h, c;
+        ccm::SampleType type;
+    };
+    const Shape shapes[] = {{3000, 1500, 1, ccm::SampleType::u8}, {301, 700, 4, ccm::SampleType::u16},
+                            {9, 5, 3, ccm::SampleType::u8}};
+    for (const Shape& shape : shapes) {
+        const ccm::Image img = make_mixed_image(shape.w, shape.h, shape.c, shape.type, seed++);
+        for (const int level : {1, 6})
+            for (const int threads : {1, 2, 3}) {
+                ccm::PngOptions options;
+                options.level = level;
+                options.threads = threads;
+                std::vector<std::uint8_t> encoded, written;
+                REQUIRE(ccm::encode_png(img.view(), options, encoded).ok());
+                const std::string path = dir + "/s.png";
+                REQUIRE(ccm::write_image(img.view(), path, options).ok());
+                REQUIRE(ccm::read_file(path, written).ok());
+                INFO(shape.w << "x" << shape.h << "x" << shape.c << ", level " << level << ", threads " << threads);
+                CHECK(written == encoded);
+                CHECK_FALSE(file_exists(path + ".tmp"));
+            }
+    }
+    const ccm::Image img = make_image(5, 5, 1, ccm::SampleType::u8, Content::random, 1);
+    ccm::PngOptions no_threads;
+    no_threads.threads = 0;
+    const ccm::Status s = ccm::write_image(img.view(), dir + "/refused.png", no_threads);
+    CHECK(s.code == ccm::StatusCode::invalid_argument);
+    CHECK(contains(s.message, "refused.png"));
+    CHECK_FALSE(file_exists(dir + "/refused.png"));
+    CHECK_FALSE(file_exists(dir + "/refused.png.tmp"));
+    ccm_test::run_command("rm -rf " + ccm_test::shell_quote(dir));
+}
+
 TEST_CASE("PNG encoder is deterministic and respects strides; floats go through to_u8", "[io][png]") {
     const ccm::Image img = make_image(37, 21, 3, ccm::SampleType::u8, Content::random, 9);
     std::vector<std::uint8_t> a, b;

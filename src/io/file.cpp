@@ -8,6 +8,7 @@
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
 #include "ccm/io.hpp"
+#include "io/io_internal.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -87,23 +88,63 @@ Status read_file(const std::string& path, std::vector<std::uint8_t>& bytes) {
 }
 
 Status write_file(const std::string& path, const void* data, std::size_t size) {
-    if (path.empty()) return Status::error(StatusCode::io_error, "cannot write file: the path is empty");
     if (size > 0 && data == nullptr)
         return Status::error(StatusCode::invalid_argument, path + ": nothing to write (null data)");
-    const std::string tmp = path + ".tmp";
+    detail::FileWriter file;
+    Status st = file.open(path);
+    if (st) st = file.append(data, size);
+    if (st) st = file.commit();
+    return st;
+}
+
+namespace detail {
+
+FileWriter::~FileWriter() { discard(); }
+
+void FileWriter::discard() {
+    if (file_) {
+        std::fclose(file_);
+        file_ = nullptr;
+        std::remove(tmp_.c_str());
+    }
+}
+
+Status FileWriter::open(const std::string& path) {
+    discard();
+    if (path.empty()) return failure_ = Status::error(StatusCode::io_error, "cannot write file: the path is empty");
+    path_ = path;
+    tmp_ = path + ".tmp";
     errno = 0;
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) return Status::error(StatusCode::io_error, tmp + ": cannot create file (" + os_reason(errno) + ")");
+    file_ = std::fopen(tmp_.c_str(), "wb");
+    if (!file_)
+        return failure_ = Status::error(StatusCode::io_error, tmp_ + ": cannot create file (" + os_reason(errno) + ")");
+    failure_ = Status::success();
+    return failure_;
+}
+
+Status FileWriter::append(const void* data, std::size_t size) {
+    if (!failure_ || size == 0) return failure_;
+    if (!file_) return failure_ = Status::error(StatusCode::io_error, "cannot write file: it is not open");
     errno = 0;
-    const bool written = size == 0 || std::fwrite(data, 1, size, f) == size;
+    if (std::fwrite(data, 1, size, file_) != size) {
+        failure_ = Status::error(StatusCode::io_error, tmp_ + ": write error (" + os_reason(errno) + ")");
+        discard();
+    }
+    return failure_;
+}
+
+Status FileWriter::commit() {
+    if (!failure_) return failure_;
+    if (!file_) return failure_ = Status::error(StatusCode::io_error, "cannot write file: it is not open");
+    errno = 0;
+    const bool flushed = std::fflush(file_) == 0;
     int err = errno;
-    const bool flushed = std::fflush(f) == 0;
-    if (written && !flushed) err = errno;
-    const bool closed = std::fclose(f) == 0;
-    if (written && flushed && !closed) err = errno;
-    if (!written || !flushed || !closed) {
-        std::remove(tmp.c_str());
-        return Status::error(StatusCode::io_error, tmp + ": write error (" + os_reason(err) + ")");
+    const bool closed = std::fclose(file_) == 0;
+    if (flushed && !closed) err = errno;
+    file_ = nullptr;
+    if (!flushed || !closed) {
+        std::remove(tmp_.c_str());
+        return failure_ = Status::error(StatusCode::io_error, tmp_ + ": write error (" + os_reason(err) + ")");
     }
     // Remove the old file first, so that the rename creates the name instead of replacing a
     // file: ext4 (mount option auto_da_alloc, the default) answers a rename over an existing
@@ -114,15 +155,17 @@ Status write_file(const std::string& path, const void* data, std::size_t size) {
     // power loss was never promised: there is no fsync.) A removal that fails (no old file,
     // or one we may not remove) is left for rename to report; like std::remove, this also
     // takes away an empty directory of that name, which rename would have refused.
-    std::remove(path.c_str());
+    std::remove(path_.c_str());
     errno = 0;
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
         err = errno;
-        std::remove(tmp.c_str());
-        return Status::error(StatusCode::io_error,
-                             path + ": cannot replace file with " + tmp + " (" + os_reason(err) + ")");
+        std::remove(tmp_.c_str());
+        return failure_ = Status::error(StatusCode::io_error,
+                                        path_ + ": cannot replace file with " + tmp_ + " (" + os_reason(err) + ")");
     }
-    return Status::success();
+    return failure_;
 }
+
+}  // namespace detail
 
 }  // namespace ccm

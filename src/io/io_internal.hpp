@@ -69,6 +69,10 @@ void zlib_compress(const std::uint8_t* data, std::size_t size, std::vector<std::
 }  // namespace ccm::detail
 
 #include "ccm/image.hpp"
+#include "ccm/io.hpp"
+
+#include <cstdio>
+#include <string>
 
 namespace ccm::detail {
 
@@ -81,5 +85,36 @@ bool zlib_decompress(const std::uint8_t* data, std::size_t size, std::size_t max
 /// threads (>= 1).
 Status encode_png_with(const ImageView& image, const DeflateOptions& options, int threads,
                        std::vector<std::uint8_t>& out);
+
+/// A file written in pieces and replaced atomically, as write_file (ccm/io.hpp) does with its
+/// one piece: the bytes go to PATH.tmp, and commit() puts the complete file in place. Until
+/// then nothing at `path` changes; a writer destroyed without a successful commit (an error on
+/// the way) removes its temporary file.
+class FileWriter {
+public:
+    FileWriter() = default;
+    ~FileWriter();
+    FileWriter(const FileWriter&) = delete;
+    FileWriter& operator=(const FileWriter&) = delete;
+
+    /// Creates PATH.tmp.
+    Status open(const std::string& path);
+    /// Appends bytes; after an error, every later call returns it again.
+    Status append(const void* data, std::size_t size);
+    /// Flushes and closes the temporary file and renames it to the path.
+    Status commit();
+
+private:
+    void discard();
+
+    std::string path_, tmp_;
+    std::FILE* file_ = nullptr;
+    Status failure_ = Status::success();
+};
+
+/// write_image (ccm/io.hpp) of a .png path: encode_png's bytes, written to the file as they are
+/// made, a few bands at a time, so that neither the whole file nor all of its compressed bands
+/// are ever held (docs/render-io.md#png).
+Status write_png_file(const ImageView& image, const PngOptions& options, const std::string& path);
 
 }  // namespace ccm::detail

@@ -235,12 +235,23 @@ Status encode_png(const ImageView& image, int level, std::vector<std::uint8_t>& 
     return detail::encode_png_with(image, detail::png_deflate_options(level), 1, out);
 }
 
-Status encode_png(const ImageView& image, const PngOptions& options, std::vector<std::uint8_t>& out) {
-    if (options.level < 1 || options.level > 9 || options.threads < 1) {
-        out.clear();
+namespace {
+
+Status check_png_options(const PngOptions& options) {
+    if (options.level < 1 || options.level > 9 || options.threads < 1)
         return Status::error(StatusCode::invalid_argument,
                              "PNG encoder: level " + std::to_string(options.level) + " is outside 1..9 or threads " +
                                  std::to_string(options.threads) + " is below 1");
+    return Status::success();
+}
+
+}  // namespace
+
+Status encode_png(const ImageView& image, const PngOptions& options, std::vector<std::uint8_t>& out) {
+    const Status s = check_png_options(options);
+    if (!s) {
+        out.clear();
+        return s;
     }
     return detail::encode_png_with(image, detail::png_deflate_options(options.level), options.threads, out);
 }
@@ -331,23 +342,97 @@ void write_png_header(const ImageView& image, std::vector<std::uint8_t>& out) {
     write_chunk(out, "IHDR", ihdr, sizeof ihdr);
 }
 
-// The last band's end of the zlib stream, the Adler-32 of the whole (combined from the bands'
-// own), then every band's chunks appended to out, each released as soon as it is copied.
-void append_png_bands(std::vector<PngBand>& band, std::vector<std::uint8_t>& out) {
-    const std::size_t bands = band.size();
-    std::uint32_t adler = band[0].adler;
-    for (std::size_t b = 1; b < bands; ++b) adler = detail::adler32_combine(adler, band[b].adler, band[b].size);
-    std::vector<std::uint8_t>& tail = band[bands - 1].chunks;
-    for (int shift = 24; shift >= 0; shift -= 8) tail.push_back(static_cast<std::uint8_t>(adler >> shift));
-    split_into_idat_chunks(tail, 0);
+// Bands compressed at once, then handed on in order: fixed (the bytes never depend on it), 8
+// bands of 256 KiB keep what is held to about 2 MiB of compressed data whatever the image
+// size, and start the threads once per 2 MiB of scanlines.
+constexpr std::size_t kBandsPerGroup = 8;
 
-    std::size_t total = out.size() + 12;
-    for (const PngBand& piece : band) total += piece.chunks.size();
-    out.reserve(total);
-    for (PngBand& piece : band) {
-        out.insert(out.end(), piece.chunks.begin(), piece.chunks.end());
-        piece.chunks = std::vector<std::uint8_t>();
+// The PNG of `image` (checked by the caller: 8- or 16-bit, valid, of a size whose scanlines
+// fit a size_t), its bytes handed in order to emit(const std::uint8_t*, std::size_t), which
+// returns a Status. Bands of whole rows, compressed on their own and joined by sync flushes
+// (deflate_piece) into one zlib stream: the first band carries the zlib header, the last the
+// final block and the Adler-32 of the whole, combined from the bands' own. The bands are made
+// kBandsPerGroup at a time on up to `threads` threads and emitted as soon as their group is
+// done, so what is held is one group's compressed bands, never the whole file.
+template <typename Emit>
+Status encode_png_bands(const ImageView& image, const detail::DeflateOptions& options, int threads, Emit&& emit) {
+    const std::size_t w = static_cast<std::size_t>(image.width), h = static_cast<std::size_t>(image.height);
+    const std::size_t nc = static_cast<std::size_t>(image.channels);
+    const std::size_t bpp = nc * (image.type == SampleType::u16 ? 2 : 1);  // bytes per pixel, the filters' unit
+    const std::size_t row_bytes = w * bpp;
+
+    std::vector<std::uint8_t> header;
+    write_png_header(image, header);
+    Status st = emit(header.data(), header.size());
+    if (!st) return st;
+
+    const std::size_t band_rows = std::max<std::size_t>(1, kPngBandBytes / (row_bytes + 1));
+    const std::size_t bands = (h + band_rows - 1) / band_rows;
+    const std::size_t step = static_cast<std::size_t>(std::max(1, options.filter_sample_step));
+    detail::DeflateOptions deflate = options;
+    deflate.row_distance = row_bytes + 1;
+    std::vector<PngBand> group(std::min(bands, kBandsPerGroup));
+    std::vector<PngBandScratch> scratch(detail::worker_count(threads, group.size()));
+    std::uint32_t adler = 1;
+    for (std::size_t first = 0; first < bands; first += group.size()) {
+        const std::size_t count = std::min(group.size(), bands - first);
+        detail::parallel_for(threads, count, [&](std::size_t g, std::size_t worker) {
+            const std::size_t b = first + g;
+            const std::size_t y0 = b * band_rows, y1 = std::min(h, y0 + band_rows);
+            PngBandScratch& sc = scratch[worker];
+            PngBand& piece = group[g];
+            piece.chunks.clear();  // keeps its room for the next group
+            piece.size = (y1 - y0) * (row_bytes + 1);
+            // Every byte is written by filter_band, so resize's zeros are only paid once a thread.
+            if (sc.filtered.size() < piece.size) sc.filtered.resize(piece.size);
+            filter_band(image, y0, y1, row_bytes, bpp, step, sc, sc.filtered.data());
+            piece.adler = detail::adler32(sc.filtered.data(), piece.size);
+            if (b == 0) {
+                // CMF 0x78: deflate with a 32 KiB window; FLG 0x9C: default level, no dictionary,
+                // and (CMF * 256 + FLG) % 31 == 0 (RFC 1950 section 2.2).
+                piece.chunks.push_back(0x78);
+                piece.chunks.push_back(0x9C);
+            }
+            const bool last = b + 1 == bands;
+            detail::deflate_piece(sc.filtered.data(), piece.size, last, piece.chunks, deflate);
+            if (!last) split_into_idat_chunks(piece.chunks, 0);
+        });
+        for (std::size_t g = 0; g < count; ++g) {
+            PngBand& piece = group[g];
+            adler = first + g == 0 ? piece.adler : detail::adler32_combine(adler, piece.adler, piece.size);
+            if (first + g + 1 == bands) {  // the stream's end: the Adler-32 of the whole
+                for (int shift = 24; shift >= 0; shift -= 8) piece.chunks.push_back(static_cast<std::uint8_t>(adler >> shift));
+                split_into_idat_chunks(piece.chunks, 0);
+            }
+            st = emit(piece.chunks.data(), piece.chunks.size());
+            if (!st) return st;
+        }
     }
+    std::vector<std::uint8_t> end;
+    write_chunk(end, "IEND", nullptr, 0);
+    return emit(end.data(), end.size());
+}
+
+// The checks of encode_png_with and write_png_with; a float image is converted to 8 bits into
+// `u8` and `view` then shows it.
+Status check_png_input(const ImageView& image, int threads, Image& u8, ImageView& view) {
+    if (threads < 1) return Status::error(StatusCode::invalid_argument, "PNG encoder: threads must be >= 1");
+    Limits any;
+    any.max_pixels = std::numeric_limits<std::int64_t>::max();
+    any.max_dimension = std::numeric_limits<std::int32_t>::max();
+    Status s = check_view(image, any, "PNG encoder input");
+    if (!s) return s;
+    view = image;
+    if (image.type == SampleType::f32) {
+        s = to_u8(image, u8);
+        if (!s) return s;
+        view = u8.view();
+    }
+    const std::size_t bpp = static_cast<std::size_t>(view.channels) * (view.type == SampleType::u16 ? 2 : 1);
+    const std::size_t row_bytes = static_cast<std::size_t>(view.width) * bpp;
+    if (row_bytes + 1 > (std::numeric_limits<std::size_t>::max() - 1) / static_cast<std::size_t>(view.height))
+        return Status::error(StatusCode::limit_exceeded, "PNG encoder input: image too large to encode");
+    return Status::success();
 }
 
 }  // namespace
@@ -355,60 +440,30 @@ void append_png_bands(std::vector<PngBand>& band, std::vector<std::uint8_t>& out
 Status detail::encode_png_with(const ImageView& image, const DeflateOptions& options, int threads,
                                std::vector<std::uint8_t>& out) {
     out.clear();
-    if (threads < 1) return Status::error(StatusCode::invalid_argument, "PNG encoder: threads must be >= 1");
-    Limits any;
-    any.max_pixels = std::numeric_limits<std::int64_t>::max();
-    any.max_dimension = std::numeric_limits<std::int32_t>::max();
-    Status s = check_view(image, any, "PNG encoder input");
+    Image u8;
+    ImageView view;
+    Status s = check_png_input(image, threads, u8, view);
     if (!s) return s;
-    if (image.type == SampleType::f32) {
-        Image u8;
-        s = to_u8(image, u8);
-        if (!s) return s;
-        return encode_png_with(u8.view(), options, threads, out);
-    }
-    const std::size_t w = static_cast<std::size_t>(image.width), h = static_cast<std::size_t>(image.height);
-    const std::size_t nc = static_cast<std::size_t>(image.channels);
-    const bool sixteen = image.type == SampleType::u16;
-    const std::size_t bpp = nc * (sixteen ? 2 : 1);  // bytes per pixel, the filters' unit
-    const std::size_t row_bytes = w * bpp;
-    if (row_bytes + 1 > (std::numeric_limits<std::size_t>::max() - 1) / h)
-        return Status::error(StatusCode::limit_exceeded, "PNG encoder input: image too large to encode");
-
-    write_png_header(image, out);
-
-    // Bands of whole rows, compressed on their own and joined by sync flushes (deflate_piece)
-    // into one zlib stream: the first band carries the zlib header, the last the final block
-    // and the Adler-32 of the whole, combined from the bands' own.
-    const std::size_t band_rows = std::max<std::size_t>(1, kPngBandBytes / (row_bytes + 1));
-    const std::size_t bands = (h + band_rows - 1) / band_rows;
-    const std::size_t step = static_cast<std::size_t>(std::max(1, options.filter_sample_step));
-    DeflateOptions deflate = options;
-    deflate.row_distance = row_bytes + 1;
-    std::vector<PngBand> band(bands);
-    std::vector<PngBandScratch> scratch(detail::worker_count(threads, bands));
-    detail::parallel_for(threads, bands, [&](std::size_t b, std::size_t worker) {
-        const std::size_t y0 = b * band_rows, y1 = std::min(h, y0 + band_rows);
-        PngBandScratch& sc = scratch[worker];
-        PngBand& piece = band[b];
-        piece.size = (y1 - y0) * (row_bytes + 1);
-        // Every byte is written by filter_band, so resize's zeros are only paid once a thread.
-        if (sc.filtered.size() < piece.size) sc.filtered.resize(piece.size);
-        filter_band(image, y0, y1, row_bytes, bpp, step, sc, sc.filtered.data());
-        piece.adler = detail::adler32(sc.filtered.data(), piece.size);
-        if (b == 0) {
-            // CMF 0x78: deflate with a 32 KiB window; FLG 0x9C: default level, no dictionary,
-            // and (CMF * 256 + FLG) % 31 == 0 (RFC 1950 section 2.2).
-            piece.chunks.push_back(0x78);
-            piece.chunks.push_back(0x9C);
-        }
-        const bool last = b + 1 == bands;
-        detail::deflate_piece(sc.filtered.data(), piece.size, last, piece.chunks, deflate);
-        if (!last) split_into_idat_chunks(piece.chunks, 0);
+    return encode_png_bands(view, options, threads, [&out](const std::uint8_t* data, std::size_t size) {
+        out.insert(out.end(), data, data + size);
+        return Status::success();
     });
-    append_png_bands(band, out);
-    write_chunk(out, "IEND", nullptr, 0);
-    return Status::success();
+}
+
+Status detail::write_png_file(const ImageView& image, const PngOptions& options, const std::string& path) {
+    Status s = check_png_options(options);
+    Image u8;
+    ImageView view;
+    if (s) s = check_png_input(image, options.threads, u8, view);
+    if (!s) return Status::error(s.code, path + ": " + s.message);
+    FileWriter file;
+    s = file.open(path);
+    if (s) {
+        s = encode_png_bands(view, png_deflate_options(options.level), options.threads,
+                             [&file](const std::uint8_t* data, std::size_t size) { return file.append(data, size); });
+    }
+    if (s) s = file.commit();
+    return s;
 }
 
 }  // namespace ccm

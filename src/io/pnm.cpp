@@ -5,6 +5,7 @@
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
 #include "ccm/io.hpp"
+#include "io/io_internal.hpp"
 
 #include <cstring>
 #include <limits>
@@ -123,8 +124,9 @@ Status write_image(const ImageView& image, const std::string& path, const PngOpt
     if (ext != "png" && ext != "pgm" && ext != "ppm" && ext != "pnm")
         return Status::error(StatusCode::invalid_argument,
                              path + ": cannot tell the image format from the extension (use .png, .pgm, .ppm or .pnm)");
+    if (ext == "png") return detail::write_png_file(image, png, path);
     std::vector<std::uint8_t> bytes;
-    Status s = ext == "png" ? encode_png(image, png, bytes) : encode_image(image, ext, bytes);
+    Status s = encode_image(image, ext, bytes);
     if (!s) return Status::error(s.code, path + ": " + s.message);
     return write_file(path, bytes.data(), bytes.size());
 }
