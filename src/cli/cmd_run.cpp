@@ -428,15 +428,15 @@ Status write_outputs(const std::string& prefix, const std::string& path, const I
 // other, and on a small photo each keeps about one core busy (their parallel parts are short),
 // so side by side they finish sooner; every output has the same bytes
 // (docs/threads.md#the-overlay-beside-the-colours). Only with pictures, at least two threads and
-// one mesh (no curve, one objective), and only when the overlay and its PNG (3 bytes per pixel
-// for the RGB picture and up to as many for the PNG), held at the same time as the coverage, add
+// one mesh (no curve, one objective), and only when the overlay (3 bytes per pixel for the RGB
+// picture; its PNG goes to the file as it is made), held at the same time as the coverage, adds
 // at most kMaxBesideBytes to the peak memory: a larger photo keeps the order one after the
 // other, in which the coverage is released before the overlay is drawn.
 bool overlay_beside(const RunConfig& cfg, const Image& img) {
     constexpr std::size_t kMaxBesideBytes = std::size_t{8} << 20;
     const std::size_t pixels = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
     return cfg.images && cfg.pipeline.threads >= 2 && cfg.pipeline.face_counts.empty() && !cfg.both_objectives &&
-           pixels <= kMaxBesideBytes / 6;
+           pixels <= kMaxBesideBytes / 3;
 }
 
 // write_overlay on a thread of its own (overlay_beside), on one thread. Joined by finish() or
