@@ -62,9 +62,9 @@ struct WorkspaceAccess;  ///< implementation detail: how src/lsd/ reaches them
 /// Scratch memory of the detector. Its per-pixel buffers (the scaled image and the marks, most
 /// of it) are kept between calls, so that detecting segments in many images (or video frames)
 /// allocates them only when an image is larger than any before; the smaller buffers of single
-/// steps are given back when their step ends, which keeps the peak low (docs/lsd.md). Opaque: its buffers
-/// are an implementation detail. Not thread-safe: use one workspace per thread. Movable, not
-/// copyable.
+/// steps are given back when their step ends, which keeps the peak low (docs/lsd.md). Opaque:
+/// its buffers are an implementation detail. Not thread-safe: use one workspace per thread.
+/// Movable, not copyable.
 class LsdWorkspace {
 public:
     LsdWorkspace();

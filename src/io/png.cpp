@@ -401,7 +401,8 @@ Status encode_png_bands(const ImageView& image, const detail::DeflateOptions& op
             PngBand& piece = group[g];
             adler = first + g == 0 ? piece.adler : detail::adler32_combine(adler, piece.adler, piece.size);
             if (first + g + 1 == bands) {  // the stream's end: the Adler-32 of the whole
-                for (int shift = 24; shift >= 0; shift -= 8) piece.chunks.push_back(static_cast<std::uint8_t>(adler >> shift));
+                for (int shift = 24; shift >= 0; shift -= 8)
+                    piece.chunks.push_back(static_cast<std::uint8_t>(adler >> shift));
                 split_into_idat_chunks(piece.chunks, 0);
             }
             st = emit(piece.chunks.data(), piece.chunks.size());
@@ -413,7 +414,7 @@ Status encode_png_bands(const ImageView& image, const detail::DeflateOptions& op
     return emit(end.data(), end.size());
 }
 
-// The checks of encode_png_with and write_png_with; a float image is converted to 8 bits into
+// The checks of encode_png_with and write_png_file; a float image is converted to 8 bits into
 // `u8` and `view` then shows it.
 Status check_png_input(const ImageView& image, int threads, Image& u8, ImageView& view) {
     if (threads < 1) return Status::error(StatusCode::invalid_argument, "PNG encoder: threads must be >= 1");

@@ -219,7 +219,7 @@ struct RowCache {
 /// Everything the detector allocates in proportion to the image: what an LsdWorkspace holds
 /// (ccm/lsd.hpp keeps the type opaque). Kept for the next call, except what a step no longer
 /// needs while a later step allocates (the sub-sampling's buffers, the counting sort's
-/// counters), which is given back when the step ends.
+/// counters, the seed list), which is given back when the step ends.
 struct Buffers {
     // Input side: a few rows per thread (ScaledRows::Cursor).
     std::vector<RowCache> row_caches;  // one per worker thread
@@ -327,9 +327,9 @@ struct Field {
     /// dir of pixel (x, y) for any pixel, (0, 0) where the angle is undefined, without reading
     /// the marks: for the validation of the candidates, which counts every pixel of a rectangle
     /// and may run on a thread of its own while region growing writes the marks
-    /// (docs/threads.md#what-runs-in-parallel). Undefined exactly where the marks were first set: the
-    /// last row or column, or a norm of at most rho, decided on the same bits as the marks
-    /// were; the stored colour field is (0, 0) there already.
+    /// (docs/threads.md#what-runs-in-parallel). Undefined exactly where the marks were set
+    /// first: the last row or column, or a norm of at most rho, decided on the same bits; the
+    /// stored colour field is (0, 0) there already.
     Dir dir_without_marks(std::size_t x, std::size_t y) const {
         const std::size_t sw = static_cast<std::size_t>(width);
         const std::size_t j = y * sw + x;
