@@ -10,6 +10,7 @@
 #include "support/run_command.hpp"
 #include "support/data_paths.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -73,12 +74,23 @@ ccm::Image make_image(std::int32_t w, std::int32_t h, std::int32_t c, ccm::Sampl
     return img;
 }
 
+// Whether two byte strings are equal; if not, their sizes and the first difference go into the
+// report. (CHECK(a == b) would have Catch print both vectors in full: on a few megabytes of
+// pixels that takes minutes.)
+bool same_bytes(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+    if (a == b) return true;
+    const auto diff = std::mismatch(a.begin(), a.end(), b.begin(), b.end());
+    UNSCOPED_INFO("sizes " << a.size() << " and " << b.size() << ", first difference at byte "
+                           << (diff.first - a.begin()));
+    return false;
+}
+
 void require_same(const ccm::Image& a, const ccm::Image& b) {
     REQUIRE(a.width == b.width);
     REQUIRE(a.height == b.height);
     REQUIRE(a.channels == b.channels);
     REQUIRE(a.type == b.type);
-    REQUIRE(a.bytes == b.bytes);
+    REQUIRE(same_bytes(a.bytes, b.bytes));
 }
 
 ccm::Image decode(const std::vector<std::uint8_t>& bytes) {
@@ -269,7 +281,7 @@ TEST_CASE("zlib stream round trips, including long runs of deferred matches", "[
                 ccm::detail::zlib_compress(input->data(), input->size(), z, o);
                 INFO("lazy " << lazy << " chain " << chain << " size " << input->size());
                 REQUIRE(ccm::detail::zlib_decompress(z.data(), z.size(), input->size(), back));
-                REQUIRE(back == *input);
+                REQUIRE(same_bytes(back, *input));
                 // The Adler-32 trailer (stb does not check it).
                 const std::uint32_t adler = ccm::detail::adler32(input->data(), input->size());
                 REQUIRE(z.size() >= 6);
@@ -291,7 +303,7 @@ TEST_CASE("zlib stream round trips, including long runs of deferred matches", "[
             ccm::detail::zlib_compress(input->data(), input->size(), z, o);
             INFO("fast, row distance " << row << " size " << input->size());
             REQUIRE(ccm::detail::zlib_decompress(z.data(), z.size(), input->size(), back));
-            REQUIRE(back == *input);
+            REQUIRE(same_bytes(back, *input));
         }
     }
     // Known checksums: RFC 1950 / PNG examples.
@@ -436,7 +448,7 @@ TEST_CASE("PNG bytes are the same for every thread count at every level, and the
                 std::vector<std::uint8_t> many;
                 REQUIRE(ccm::encode_png(img.view(), options, many).ok());
                 INFO("threads " << threads);
-                CHECK(many == one);
+                CHECK(same_bytes(many, one));
             }
         }
     ccm::PngOptions no_threads;
@@ -472,7 +484,7 @@ TEST_CASE("write_image streams a PNG: the file has encode_png's bytes", "[io][pn
                 REQUIRE(ccm::write_image(img.view(), path, options).ok());
                 REQUIRE(ccm::read_file(path, written).ok());
                 INFO(shape.w << "x" << shape.h << "x" << shape.c << ", level " << level << ", threads " << threads);
-                CHECK(written == encoded);
+                CHECK(same_bytes(written, encoded));
                 CHECK_FALSE(file_exists(path + ".tmp"));
             }
     }
