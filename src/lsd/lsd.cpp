@@ -52,7 +52,8 @@ std::size_t bytes_of(const std::vector<T, A>& v) {
 std::size_t lsd::Buffers::reserved_bytes() const {
     std::size_t total = bytes_of(row_caches) + bytes_of(plan_x.index) + bytes_of(plan_x.weight) +
                         bytes_of(plan_x.first) + bytes_of(plan_y.index) + bytes_of(plan_y.weight) +
-                        bytes_of(gray_image) + bytes_of(image) + bytes_of(used) +
+                        bytes_of(plan_y.first) + bytes_of(gray_image) + bytes_of(image) + bytes_of(used) +
+                        bytes_of(color_dir) + bytes_of(color_norm) +
                         bytes_of(bucket_start) + bytes_of(order) + bytes_of(seed_runs) +
                         bytes_of(region) +
                         bytes_of(log_gamma);
