@@ -8,6 +8,7 @@
 #include "ccm/coverage.hpp"
 #include "support/polygon_meshes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -221,6 +222,47 @@ TEST_CASE("coverage: deterministic", "[coverage]") {
     CHECK(a.pixel_face == b.pixel_face);
     CHECK(a.mixed_faces == b.mixed_faces);
     CHECK(a.mixed_areas == b.mixed_areas);
+}
+
+// A pixel inside one face's whole-pixel run that another face also reaches lists both, in face
+// order: the rare merge of a run into the boundary cells (a neighbour's rounding residue does it
+// in a tiling; overlapping faces, allowed without check_tiling, do it on purpose here). Small
+// triangles over a large square, in both face orders, over several pixels and rows.
+TEST_CASE("coverage: a whole-pixel face joins the mixed pixels it shares, in face order", "[coverage]") {
+    const PolygonMesh base = [] {
+        PolygonMesh m;
+        m.vertices = {{0, 0}, {9, 0}, {9, 7}, {0, 7}};
+        const std::vector<Vec2> small = {{1.2, 1.2}, {3.7, 1.4}, {2.5, 2.8},   // 3 rows, 3 columns
+                                         {5.1, 4.1}, {5.9, 4.2}, {5.5, 4.9},   // inside pixel (5, 4)
+                                         {6.5, 1.5}, {7.5, 5.5}, {6.2, 2.5}};  // long and thin
+        m.vertices.insert(m.vertices.end(), small.begin(), small.end());
+        m.faces = {{0, 1, 2, 3}, {4, 5, 6}, {7, 8, 9}, {10, 11, 12}};
+        return m;
+    }();
+    CoverageOptions o;
+    o.check_tiling = false;
+    for (const bool square_first : {true, false}) {
+        PolygonMesh m = base;
+        if (!square_first) std::rotate(m.faces.begin(), m.faces.begin() + 1, m.faces.end());
+        const std::uint32_t square = square_first ? 0 : 3;
+        Coverage c;
+        REQUIRE(compute_coverage(m, 9, 7, o, c).ok());
+        std::size_t shared = 0;
+        for (std::size_t p = 0; p < c.pixel_count(); ++p) {
+            const PixelCoverage pc = c.at(p);
+            REQUIRE(pc.count >= 1);
+            for (std::uint32_t k = 1; k < pc.count; ++k) REQUIRE(pc.faces[k] > pc.faces[k - 1]);
+            const int x = static_cast<int>(p % 9), y = static_cast<int>(p / 9);
+            double others = 0;
+            for (std::size_t f = 0; f < m.faces.size(); ++f) {
+                const double expected = ccm::testing::oracle_pixel_area(ccm::testing::face_points(m, f), x, y);
+                CHECK(area_of(c, p, static_cast<std::uint32_t>(f)) == Approx(expected).margin(1e-12));
+                if (f != square) others += expected;
+            }
+            if (others > 0 && area_of(c, p, square) == 1.0) ++shared;
+        }
+        CHECK(shared >= 6);  // the square's interior pixels the triangles reach
+    }
 }
 
 TEST_CASE("coverage: hostile input is reported, never crashes", "[coverage]") {

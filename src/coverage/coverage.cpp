@@ -64,11 +64,16 @@ std::string simplicity_problem(const std::vector<Vec2>& v) {
     return {};
 }
 
-struct Partial {
-    std::uint32_t pixel;
-    std::uint32_t face;
-    double area;
-};
+// A vertex as coverage uses it: within the tolerance outside the image rectangle (rounding
+// residue of an earlier stage) it is moved onto the border. That depends on the vertex alone, so
+// faces sharing it still share its position.
+Vec2 onto_image(Vec2 p, std::int32_t width, std::int32_t height, double slack) {
+    if (p.x < 0 && p.x >= -slack) p.x = 0;
+    if (p.y < 0 && p.y >= -slack) p.y = 0;
+    if (p.x > width && p.x <= width + slack) p.x = width;
+    if (p.y > height && p.y <= height + slack) p.y = height;
+    return p;
+}
 
 Status check_face(const PolygonMesh& mesh, std::size_t j, std::int32_t width, std::int32_t height,
                   const CoverageOptions& options, std::vector<Vec2>& pts) {
@@ -80,15 +85,10 @@ Status check_face(const PolygonMesh& mesh, std::size_t j, std::int32_t width, st
         if (vi >= mesh.vertices.size())
             return bad(name + " refers to vertex " + std::to_string(vi) + " but the mesh has " +
                        std::to_string(mesh.vertices.size()));
-        Vec2 p = mesh.vertices[vi];
-        if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        const Vec2 v = mesh.vertices[vi];
+        if (!std::isfinite(v.x) || !std::isfinite(v.y))
             return bad("vertex " + std::to_string(vi) + " (of " + name + ") has a NaN or infinite coordinate");
-        // Clamping depends on the vertex alone, so faces sharing it still share its position.
-        const double slack = options.outside_tolerance_px;
-        if (p.x < 0 && p.x >= -slack) p.x = 0;
-        if (p.y < 0 && p.y >= -slack) p.y = 0;
-        if (p.x > width && p.x <= width + slack) p.x = width;
-        if (p.y > height && p.y <= height + slack) p.y = height;
+        const Vec2 p = onto_image(v, width, height, options.outside_tolerance_px);
         if (p.x < 0 || p.y < 0 || p.x > width || p.y > height)
             return bad("vertex " + std::to_string(vi) + " (" + num(p.x) + ", " + num(p.y) + ") of " + name +
                        " lies outside the image rectangle [0, " + std::to_string(width) + "] x [0, " +
@@ -131,25 +131,6 @@ Status check_coverage_request(const PolygonMesh& mesh, std::int32_t width, std::
     return Status::success();
 }
 
-// Boundary cells of a face number about 2 (bbox width + height): reserving their sum once avoids
-// the repeated copying of a growing vector (only an estimate; growth still works).
-std::size_t boundary_estimate(const PolygonMesh& mesh) {
-    std::size_t estimate = 0;
-    for (const auto& f : mesh.faces) {
-        double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
-        bool first = true;
-        for (std::uint32_t vi : f) {
-            if (vi >= mesh.vertices.size()) continue;
-            const Vec2 p = mesh.vertices[vi];
-            if (!(std::fabs(p.x) <= 1e9 && std::fabs(p.y) <= 1e9)) continue;  // checked later
-            if (first) x0 = x1 = p.x, y0 = y1 = p.y, first = false;
-            x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
-        }
-        estimate += 2 * static_cast<std::size_t>(std::min(x1 - x0 + y1 - y0, 1e6)) + 4;
-    }
-    return estimate;
-}
-
 // Face j's whole pixels into `owner`: each run must have winding 1 and meet no other face.
 Status paint_runs(const std::vector<raster::Run>& runs, std::uint32_t j, std::int32_t width,
                   std::int32_t height, std::vector<std::uint32_t>& owner) {
@@ -172,9 +153,18 @@ Status paint_runs(const std::vector<raster::Run>& runs, std::uint32_t j, std::in
     return Status::success();
 }
 
-// Face j's boundary cells, each an area in [0, 1] up to the tolerance, into `partial`.
+// A boundary cell of a band of rows: a face's area in the pixel `offset` places after the band's
+// first pixel.
+struct BandCell {
+    std::uint32_t offset;
+    std::uint32_t face;
+    double area;
+};
+
+// Face j's boundary cells, each an area in [0, 1] up to the tolerance, into `band` (whose first
+// pixel is `band_first`).
 Status collect_cells(const std::vector<raster::Cell>& cells, std::uint32_t j, std::int32_t width,
-                     std::int32_t height, double tol, std::vector<Partial>& partial) {
+                     std::int32_t height, double tol, std::size_t band_first, std::vector<BandCell>& band) {
     for (const raster::Cell& c : cells) {
         if (c.y < 0 || c.y >= height || c.x < 0 || c.x >= width)
             return Status::error(StatusCode::internal_error, "coverage: cell outside the image");
@@ -182,119 +172,194 @@ Status collect_cells(const std::vector<raster::Cell>& cells, std::uint32_t j, st
         if (c.area < -tol || c.area > 1.0 + tol)
             return bad("face " + std::to_string(j) + " has area " + num(c.area) + " in pixel " +
                        pixel_name(p, width) + ": it is not a simple polygon");
-        if (c.area > 0) partial.push_back({static_cast<std::uint32_t>(p), j, c.area});
+        if (c.area > 0) band.push_back({static_cast<std::uint32_t>(p - band_first), j, c.area});
     }
     return Status::success();
 }
 
-// Every face checked and rasterised exactly (rasterize.cpp), in face order: whole pixels into
-// `owner`, boundary cells into `partial`.
-Status rasterize_faces(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
-                       const CoverageOptions& options, std::vector<std::uint32_t>& owner,
-                       std::vector<Partial>& partial) {
-    raster::Scratch scratch;
+// At most this many boundary cells: an edge from a to b passes through at most
+// |dx| + |dy| + 3 cells, and every boundary cell is on an edge. Pre: check_faces. Reserving it for the lists keeps
+// them from growing by copying; the part never written is never touched, so it costs no memory.
+std::size_t boundary_bound(const PolygonMesh& mesh) {
+    double bound = 0;
+    for (const auto& f : mesh.faces) {
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            const Vec2 d = mesh.vertices[f[(i + 1) % f.size()]] - mesh.vertices[f[i]];
+            bound += std::fabs(d.x) + std::fabs(d.y) + 3;
+        }
+    }
+    return static_cast<std::size_t>(std::min(bound, 1e15));
+}
+
+// The image is swept in bands of this many rows: every face crossing a band sweeps all its rows
+// of the band at once, so that its sweep's state is fetched once per band rather than once per
+// row, and the band's cells, a few hundred kilobytes, stay in the cache while they are sorted.
+constexpr std::int32_t kRowsPerBand = 16;
+
+// The faces the sweep has reached and not finished, each with its sweep (rasterize.cpp).
+// Finished sweeps are kept in `spare` for the faces that start later: no allocation once warm.
+struct ActiveFace {
+    std::uint32_t face;
+    raster::PolygonSweep sweep;
+};
+
+// The state of the band-by-band assembly (compute_coverage).
+struct BandSweep {
+    std::vector<std::uint32_t> starting;  // faces by first row (CSR over rows)
+    std::vector<std::uint32_t> starting_first;
+    std::vector<ActiveFace> active;
+    std::vector<raster::PolygonSweep> spare;
+    std::vector<Vec2> pts;
+    std::vector<raster::Record> pieces;
     std::vector<raster::Cell> cells;
     std::vector<raster::Run> runs;
-    std::vector<Vec2> pts;
+    std::vector<BandCell> band, by_pixel;  // the band's boundary cells: in face order, by pixel
+    std::vector<std::uint32_t> pixel_first;  // kRowsPerBand * width + 2 zeros between bands
+};
+
+// Every face checked in face order (check_face), and listed under the row its sweep starts at
+// (the row of its lowest y).
+Status check_faces(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
+                   const CoverageOptions& options, BandSweep& sweep) {
+    sweep.starting_first.assign(static_cast<std::size_t>(height) + 1, 0);
+    std::vector<std::uint32_t> first_row(mesh.faces.size());
     for (std::size_t j = 0; j < mesh.faces.size(); ++j) {
-        Status st = check_face(mesh, j, width, height, options, pts);
+        Status st = check_face(mesh, j, width, height, options, sweep.pts);
         if (!st) return st;
-        cells.clear();
-        runs.clear();
-        raster::rasterize_polygon(pts.data(), pts.size(), scratch, cells, runs);
-        const std::uint32_t fj = static_cast<std::uint32_t>(j);
-        st = paint_runs(runs, fj, width, height, owner);
-        if (st) st = collect_cells(cells, fj, width, height, options.tiling_tolerance_px2, partial);
-        if (!st) return st;
+        double ymin = sweep.pts[0].y;
+        for (const Vec2& p : sweep.pts) ymin = std::min(ymin, p.y);
+        first_row[j] = static_cast<std::uint32_t>(std::min<double>(std::floor(ymin), height - 1));
+        ++sweep.starting_first[first_row[j] + 1];
     }
+    for (std::int32_t y = 0; y < height; ++y) sweep.starting_first[y + 1] += sweep.starting_first[y];
+    sweep.starting.resize(mesh.faces.size());
+    std::vector<std::uint32_t> fill(sweep.starting_first.begin(), sweep.starting_first.end() - 1);
+    for (std::size_t j = 0; j < mesh.faces.size(); ++j)
+        sweep.starting[fill[first_row[j]]++] = static_cast<std::uint32_t>(j);
     return Status::success();
 }
 
-// The boundary entries grouped by pixel, faces ascending inside a pixel: two stable counting
-// sorts, by column then by row. That is the (pixel, face) order without a comparison sort:
-// entries arrive face by face in increasing face order, and a face has at most one entry per
-// pixel (the rasteriser merges the pieces of a cell), so stability alone keeps the faces of a
-// pixel ascending. `partial` is released.
-std::vector<Partial> sort_by_pixel(std::vector<Partial>& partial, std::int32_t width,
-                                   std::int32_t height) {
-    std::vector<Partial> by_column(partial.size());
-    {
-        std::vector<std::size_t> start(static_cast<std::size_t>(width) + 1, 0);
-        for (const Partial& e : partial) ++start[e.pixel % width + 1];
-        for (std::int32_t x = 0; x < width; ++x) start[x + 1] += start[x];
-        for (const Partial& e : partial) by_column[start[e.pixel % width]++] = e;
-    }
-    partial = std::vector<Partial>{};
-    std::vector<Partial> sorted(by_column.size());
-    std::vector<std::size_t> start(static_cast<std::size_t>(height) + 1, 0);
-    for (const Partial& e : by_column) ++start[e.pixel / width + 1];
-    for (std::int32_t y = 0; y < height; ++y) start[y + 1] += start[y];
-    for (const Partial& e : by_column) sorted[start[e.pixel / width]++] = e;
-    return sorted;
-}
-
-// Appends the entries of one mixed pixel p (sorted[i ..], same pixel) to `cov`, the whole-pixel
-// face `whole` (if any) merged in face order; returns their area sum and advances i.
-Status append_mixed_pixel(const std::vector<Partial>& sorted, std::size_t& i, std::uint32_t whole,
-                          std::int32_t width, Coverage& cov, double& sum) {
-    const std::uint32_t p = sorted[i].pixel;
-    sum = 0;
-    bool whole_done = whole == Coverage::kUncovered;
-    for (; i < sorted.size() && sorted[i].pixel == p; ++i) {
-        if (!whole_done && whole < sorted[i].face) {
-            cov.mixed_faces.push_back(whole);
-            cov.mixed_areas.push_back(1.0);
-            sum += 1.0;
-            whole_done = true;
+// The faces whose sweep starts in rows [y0, y1) join the active ones.
+void activate_faces(const PolygonMesh& mesh, std::int32_t y0, std::int32_t y1, std::int32_t width,
+                    std::int32_t height, const CoverageOptions& options, BandSweep& sweep) {
+    for (std::uint32_t i = sweep.starting_first[y0]; i < sweep.starting_first[y1]; ++i) {
+        const std::uint32_t j = sweep.starting[i];
+        sweep.pts.clear();
+        for (std::uint32_t vi : mesh.faces[j])
+            sweep.pts.push_back(onto_image(mesh.vertices[vi], width, height, options.outside_tolerance_px));
+        ActiveFace a{j, {}};
+        if (!sweep.spare.empty()) {
+            a.sweep = std::move(sweep.spare.back());
+            sweep.spare.pop_back();
         }
-        if (sorted[i].face == whole)
-            return bad("face " + std::to_string(whole) + " covers pixel " + pixel_name(p, width) +
-                       " more than once: it is not a simple polygon");
-        cov.mixed_faces.push_back(sorted[i].face);
-        cov.mixed_areas.push_back(sorted[i].area);
-        sum += sorted[i].area;
+        if (a.sweep.start(sweep.pts.data(), sweep.pts.size())) {
+            sweep.active.push_back(std::move(a));
+        } else {
+            sweep.spare.push_back(std::move(a.sweep));
+        }
     }
-    if (!whole_done) {
-        cov.mixed_faces.push_back(whole);
-        cov.mixed_areas.push_back(1.0);
-        sum += 1.0;
+}
+
+// Rows [y0, y1) of every active face: whole pixels into `owner`, boundary cells into
+// sweep.band; the faces the band finishes leave the active ones.
+Status sweep_band(std::int32_t y0, std::int32_t y1, std::int32_t width, std::int32_t height,
+                  const CoverageOptions& options, std::vector<std::uint32_t>& owner, BandSweep& sweep) {
+    sweep.band.clear();
+    const std::size_t band_first = static_cast<std::size_t>(y0) * width;
+    for (ActiveFace& a : sweep.active) {
+        if (a.sweep.row() < y0 || a.sweep.row() >= y1)
+            return Status::error(StatusCode::internal_error, "coverage: a face's sweep lost its row");
+        sweep.cells.clear();
+        sweep.runs.clear();
+        while (!a.sweep.done() && a.sweep.row() < y1) a.sweep.next_row(sweep.pieces, sweep.cells, sweep.runs);
+        Status st = paint_runs(sweep.runs, a.face, width, height, owner);
+        if (st)
+            st = collect_cells(sweep.cells, a.face, width, height, options.tiling_tolerance_px2, band_first,
+                               sweep.band);
+        if (!st) return st;
     }
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < sweep.active.size(); ++i) {
+        ActiveFace& a = sweep.active[i];
+        if (a.sweep.done()) {
+            sweep.spare.push_back(std::move(a.sweep));
+        } else {
+            if (kept != i) sweep.active[kept] = std::move(a);  // never onto itself: that empties it
+            ++kept;
+        }
+    }
+    sweep.active.resize(kept);
     return Status::success();
 }
 
-// The CSR table of the mixed pixels, each one's areas summing to 1 (check_tiling), and their
-// entries in `owner` turned into kMixed | m.
-Status assemble_mixed(const std::vector<Partial>& sorted, std::int32_t width,
-                      const CoverageOptions& options, std::vector<std::uint32_t>& owner,
-                      Coverage& cov) {
-    cov.mixed_offsets.push_back(0);
-    cov.mixed_faces.reserve(sorted.size() + sorted.size() / 8);
-    cov.mixed_areas.reserve(sorted.size() + sorted.size() / 8);
-    for (std::size_t i = 0; i < sorted.size();) {
-        const std::uint32_t p = sorted[i].pixel;
+// The band's boundary cells in pixel order, into sweep.by_pixel: a counting sort over the
+// pixels the cells span.
+void sort_by_pixel(BandSweep& sweep) {
+    const std::vector<BandCell>& band = sweep.band;
+    std::vector<std::uint32_t>& first = sweep.pixel_first;
+    sweep.by_pixel.resize(band.size());
+    if (band.empty()) return;
+    std::uint32_t lo = band[0].offset, hi = band[0].offset;
+    for (const BandCell& c : band) {
+        lo = std::min(lo, c.offset), hi = std::max(hi, c.offset);
+        ++first[c.offset + 1];
+    }
+    for (std::uint32_t q = lo + 1; q <= hi; ++q) first[q] += first[q - 1];
+    for (const BandCell& c : band) sweep.by_pixel[first[c.offset]++] = c;
+    std::fill(first.begin() + lo, first.begin() + hi + 2, 0u);
+}
+
+// The (face, area) list of each mixed pixel of the band, in face order, appended to the
+// Coverage's lists with the tiling test (their areas sum to 1); the pixel's entry in `owner`,
+// until now kUncovered or the face whose run covers it whole, becomes kMixed | m. A whole face
+// there comes from a neighbour's rounding residue in the pixel; it joins the list with area 1.
+Status assemble_band(std::size_t band_first, std::int32_t width, const CoverageOptions& options,
+                     BandSweep& sweep, std::vector<std::uint32_t>& owner, Coverage& cov) {
+    std::vector<BandCell>& cells = sweep.by_pixel;
+    for (std::size_t i = 0; i < cells.size();) {
+        std::size_t end = i + 1;
+        while (end < cells.size() && cells[end].offset == cells[i].offset) ++end;
+        // A pixel has few faces: insertion sort.
+        for (std::size_t k = i + 1; k < end; ++k)
+            for (std::size_t m = k; m > i && cells[m].face < cells[m - 1].face; --m) std::swap(cells[m], cells[m - 1]);
+        const std::size_t p = band_first + cells[i].offset;
+        const std::uint32_t whole = owner[p];
+        const std::size_t list_first = cov.mixed_faces.size();
         double sum = 0;
-        Status st = append_mixed_pixel(sorted, i, owner[p], width, cov, sum);
-        if (!st) return st;
+        auto add = [&cov, &sum](std::uint32_t face, double area) {
+            cov.mixed_faces.push_back(face);
+            cov.mixed_areas.push_back(area);
+            sum += area;
+        };
+        bool whole_pending = whole != Coverage::kUncovered;
+        for (std::size_t k = i; k < end; ++k) {
+            if (cells[k].face == whole)
+                return bad("face " + std::to_string(whole) + " covers pixel " + pixel_name(p, width) +
+                           " more than once: it is not a simple polygon");
+            if (whole_pending && whole < cells[k].face) add(whole, 1.0), whole_pending = false;
+            add(cells[k].face, cells[k].area);
+        }
+        if (whole_pending) add(whole, 1.0);
         if (options.check_tiling && std::fabs(sum - 1.0) > options.tiling_tolerance_px2) {
-            const std::uint32_t b = cov.mixed_offsets.back();
             std::string faces;
-            for (std::size_t k = b; k < cov.mixed_faces.size() && k < b + 6; ++k)
-                faces += (k == b ? "" : ", ") + std::to_string(cov.mixed_faces[k]);
+            for (std::size_t k = list_first; k < cov.mixed_faces.size() && k < list_first + 6; ++k)
+                faces += (k == list_first ? "" : ", ") + std::to_string(cov.mixed_faces[k]);
             return bad(std::string("faces do not tile the image: ") + (sum < 1 ? "gap" : "overlap") +
                        " at pixel " + pixel_name(p, width) + ", covered area " + num(sum) +
                        " (faces " + faces + ")");
         }
+        if (cov.mixed_faces.size() >= Coverage::kMixed)
+            return Status::error(StatusCode::limit_exceeded, "coverage: too many boundary entries");
         owner[p] = Coverage::kMixed | static_cast<std::uint32_t>(cov.mixed_offsets.size() - 1);
         cov.mixed_offsets.push_back(static_cast<std::uint32_t>(cov.mixed_faces.size()));
+        i = end;
     }
-    if (cov.mixed_faces.size() >= Coverage::kMixed)
-        return Status::error(StatusCode::limit_exceeded, "coverage: too many boundary entries");
     return Status::success();
 }
 
-// With check_tiling: no pixel is left without a face.
-Status check_no_gap(const std::vector<std::uint32_t>& owner, std::int32_t width) {
-    for (std::size_t p = 0; p < owner.size(); ++p)
+// With check_tiling: no pixel of rows [y0, y1) is left without a face.
+Status check_no_gap(const std::vector<std::uint32_t>& owner, std::int32_t y0, std::int32_t y1, std::int32_t width) {
+    for (std::size_t p = static_cast<std::size_t>(y0) * width; p < static_cast<std::size_t>(y1) * width; ++p)
         if (owner[p] == Coverage::kUncovered)
             return bad("faces do not tile the image: gap at pixel " + pixel_name(p, width) +
                        ", no face covers it");
@@ -303,9 +368,12 @@ Status check_no_gap(const std::vector<std::uint32_t>& owner, std::int32_t width)
 
 }  // namespace
 
-// The steps of coverage.hpp: check the request, rasterise every face (whole pixels and boundary
-// cells), group the boundary cells by pixel, assemble the mixed pixels with the tiling test,
-// check for gaps. Built in a local Coverage, moved into `out` only on success.
+// The steps of coverage.hpp: check the request and every face, then sweep the image band by
+// band of rows: the band's rows of every face crossing it (whole pixels and boundary cells), the
+// band's boundary cells sorted by pixel and assembled into the mixed pixels' lists with the
+// tiling test, and the gap test. The lists are written in their final order as the bands go, so
+// the boundary cells are never held twice (docs/coverage.md#steps-in-the-code). Built in a local
+// Coverage, moved into `out` only on success.
 Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
                         const CoverageOptions& options, Coverage& out) {
     // Keep out's buffers: a caller that reuses its Coverage (video, benchmarks, renders at
@@ -314,20 +382,33 @@ Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_
     out = Coverage{};
     Status st = check_coverage_request(mesh, width, height, options);
     if (!st) return st;
+    BandSweep sweep;
+    st = check_faces(mesh, width, height, options, sweep);
+    if (!st) return st;
     owner.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
                  Coverage::kUncovered);
-    std::vector<Partial> partial;
-    partial.reserve(std::min(boundary_estimate(mesh), owner.size() * 4));
-    st = rasterize_faces(mesh, width, height, options, owner, partial);
-    if (!st) return st;
-    const std::vector<Partial> sorted = sort_by_pixel(partial, width, height);
     Coverage cov;
     cov.width = width;
     cov.height = height;
     cov.face_count = static_cast<std::uint32_t>(mesh.faces.size());
-    st = assemble_mixed(sorted, width, options, owner, cov);
-    if (st && options.check_tiling) st = check_no_gap(owner, width);
-    if (!st) return st;
+    const std::size_t bound = std::min(boundary_bound(mesh), owner.size() * 4);
+    cov.mixed_faces.reserve(bound);
+    cov.mixed_areas.reserve(bound);
+    cov.mixed_offsets.reserve(std::min(bound, owner.size()) + 1);
+    cov.mixed_offsets.push_back(0);
+    sweep.pixel_first.assign(static_cast<std::size_t>(kRowsPerBand) * width + 2, 0);
+    for (std::int32_t y0 = 0; y0 < height; y0 += kRowsPerBand) {
+        const std::int32_t y1 = std::min(height, y0 + kRowsPerBand);
+        activate_faces(mesh, y0, y1, width, height, options, sweep);
+        st = sweep_band(y0, y1, width, height, options, owner, sweep);
+        if (!st) return st;
+        sort_by_pixel(sweep);
+        st = assemble_band(static_cast<std::size_t>(y0) * width, width, options, sweep, owner, cov);
+        if (st && options.check_tiling) st = check_no_gap(owner, y0, y1, width);
+        if (!st) return st;
+    }
+    if (!sweep.active.empty())
+        return Status::error(StatusCode::internal_error, "coverage: a face reaches below the image");
     cov.pixel_face = std::move(owner);
     out = std::move(cov);
     return Status::success();

@@ -52,11 +52,36 @@ struct SweepEdge {
     double sign, dxdy, xlo, xhi, r0, r1;
 };
 
+/// One polygon's row sweep (rasterize.cpp), resumable: start() takes the polygon's edges, then
+/// each next_row() books, sorts and sweeps one more row, top to bottom. rasterize_polygon runs
+/// one sweep to its end; compute_coverage advances the sweeps of all the faces crossing a row
+/// together, so that the whole mesh's cells come out row by row (docs/coverage.md#steps-in-the-code).
+/// The same rows give the same bits either way. No allocation once warm.
+class PolygonSweep {
+public:
+    /// Prepares the closed polygon pts[0..n-1] (the preconditions of rasterize_polygon); false
+    /// when there is nothing to sweep (n < 3, or no edge that is not horizontal).
+    bool start(const Vec2* pts, std::size_t n);
+    /// Every row swept (also before a successful start).
+    bool done() const { return !(r_ < last_row_); }
+    /// The global row the next next_row() sweeps.
+    std::int32_t row() const { return oy_ + static_cast<std::int32_t>(r_); }
+    /// That row's boundary cells with non-negligible area into `cells`, its runs of whole cells
+    /// into `runs` (both appended, left to right); `pieces` is scratch. Pre: !done().
+    void next_row(std::vector<Record>& pieces, std::vector<Cell>& cells, std::vector<Run>& runs);
+
+private:
+    std::vector<SweepEdge> edges_;     // sorted by first row
+    std::vector<std::uint32_t> open_;  // the edges crossing the current row, in that order
+    std::size_t next_ = 0;             // edges_[next_..] start below the current row
+    double r_ = 0, last_row_ = 0;      // local rows
+    std::int32_t gx0_ = 0, oy_ = 0;    // global x of stored column 0, global y of local row 0
+};
+
 /// Scratch space reused across polygons (no allocation once warm).
 struct Scratch {
-    std::vector<SweepEdge> edges;     // sorted by first row
-    std::vector<std::uint32_t> open;  // the edges crossing the current row, in that order
-    std::vector<Record> row;          // the pieces of the row being swept
+    PolygonSweep sweep;
+    std::vector<Record> row;  // the pieces of the row being swept
 };
 
 /// Areas below this (in pixel areas) that remain in a cell are rounding residue of cancelling

@@ -243,11 +243,10 @@ void sweep_row(const std::vector<Record>& rec, std::int32_t gx0, std::int32_t gy
 
 }  // namespace
 
-// The steps: the integer corner of the bounding box, the edges sorted by first row, then each
-// row: its pieces booked, sorted, swept.
-void rasterize_polygon(const Vec2* pts, std::size_t n, Scratch& scratch, std::vector<Cell>& cells,
-                       std::vector<Run>& runs) {
-    if (n < 3) return;
+// The integer corner of the bounding box, then the edges sorted by first row.
+bool PolygonSweep::start(const Vec2* pts, std::size_t n) {
+    r_ = last_row_ = 0;
+    if (n < 3) return false;
     double xmin = pts[0].x, ymin = pts[0].y;
     for (std::size_t i = 1; i < n; ++i) {
         xmin = std::min(xmin, pts[i].x);
@@ -255,21 +254,33 @@ void rasterize_polygon(const Vec2* pts, std::size_t n, Scratch& scratch, std::ve
     }
     const double ox = std::floor(xmin);
     const double oy = std::floor(ymin);
-    std::vector<SweepEdge>& edges = scratch.edges;
-    collect_edges(pts, n, ox, oy, edges);
-    if (edges.empty()) return;
-    double last_row = edges[0].r1;
-    for (const SweepEdge& e : edges) last_row = std::max(last_row, e.r1);
-    const std::int32_t gx0 = static_cast<std::int32_t>(ox) - 1;  // global x of stored column 0
-    std::size_t next = 0;  // edges[next..] start below the current row
-    scratch.open.clear();
-    for (double r = edges[0].r0; r < last_row; r += 1.0) {
-        update_open_edges(edges, r, next, scratch.open);
-        book_row(edges, scratch.open, r, scratch.row);
-        if (scratch.row.empty()) continue;
-        sort_row(scratch.row);
-        sweep_row(scratch.row, gx0, static_cast<std::int32_t>(oy) + static_cast<std::int32_t>(r), cells, runs);
+    collect_edges(pts, n, ox, oy, edges_);
+    if (edges_.empty()) return false;
+    last_row_ = edges_[0].r1;
+    for (const SweepEdge& e : edges_) last_row_ = std::max(last_row_, e.r1);
+    gx0_ = static_cast<std::int32_t>(ox) - 1;
+    oy_ = static_cast<std::int32_t>(oy);
+    next_ = 0;
+    open_.clear();
+    r_ = edges_[0].r0;
+    return true;
+}
+
+// One row: its pieces booked, sorted, swept.
+void PolygonSweep::next_row(std::vector<Record>& pieces, std::vector<Cell>& cells, std::vector<Run>& runs) {
+    update_open_edges(edges_, r_, next_, open_);
+    book_row(edges_, open_, r_, pieces);
+    if (!pieces.empty()) {
+        sort_row(pieces);
+        sweep_row(pieces, gx0_, row(), cells, runs);
     }
+    r_ += 1.0;
+}
+
+void rasterize_polygon(const Vec2* pts, std::size_t n, Scratch& scratch, std::vector<Cell>& cells,
+                       std::vector<Run>& runs) {
+    if (!scratch.sweep.start(pts, n)) return;
+    while (!scratch.sweep.done()) scratch.sweep.next_row(scratch.row, cells, runs);
 }
 
 bool points_usable(const Vec2* pts, std::size_t n) {
