@@ -128,18 +128,15 @@ void assemble_off_diagonal(const Coverage& cov, NormalMatrix& m) {
     std::vector<std::uint32_t> start(s + 1, 0);
     for (std::uint32_t f : cov.mixed_faces) ++start[f + 1];
     for (std::size_t j = 0; j < s; ++j) start[j + 1] += start[j];
-    std::vector<std::uint32_t> incidence(cov.mixed_faces.size());  // entry index into mixed_*
+    // Face j's mixed pixels. Face j's own area in one is found again in the pixel's short list,
+    // which is walked anyway: holding the entry index too would take 4 more bytes per entry.
+    std::vector<std::uint32_t> incidence(cov.mixed_faces.size());
     {
         std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
         for (std::size_t mp = 0; mp < nm; ++mp)
             for (std::uint32_t e = cov.mixed_offsets[mp]; e < cov.mixed_offsets[mp + 1]; ++e)
-                incidence[fill[cov.mixed_faces[e]]++] = e;
+                incidence[fill[cov.mixed_faces[e]]++] = static_cast<std::uint32_t>(mp);
     }
-    // Entry e → its mixed pixel, to reach the other faces of the same pixel.
-    std::vector<std::uint32_t> pixel_of(cov.mixed_faces.size());
-    for (std::size_t mp = 0; mp < nm; ++mp)
-        for (std::uint32_t e = cov.mixed_offsets[mp]; e < cov.mixed_offsets[mp + 1]; ++e)
-            pixel_of[e] = static_cast<std::uint32_t>(mp);
 
     std::vector<std::uint32_t> pos(s, kNoIndex);
     std::vector<std::pair<std::uint32_t, double>> row;
@@ -147,9 +144,10 @@ void assemble_off_diagonal(const Coverage& cov, NormalMatrix& m) {
     for (std::size_t j = 0; j < s; ++j) {
         row.clear();
         for (std::uint32_t t = start[j]; t < start[j + 1]; ++t) {
-            const std::uint32_t e = incidence[t];
-            const double aj = cov.mixed_areas[e];
-            const std::uint32_t mp = pixel_of[e];
+            const std::uint32_t mp = incidence[t];
+            double aj = 0;
+            for (std::uint32_t o = cov.mixed_offsets[mp]; o < cov.mixed_offsets[mp + 1]; ++o)
+                if (cov.mixed_faces[o] == j) aj = cov.mixed_areas[o];
             for (std::uint32_t o = cov.mixed_offsets[mp]; o < cov.mixed_offsets[mp + 1]; ++o) {
                 const std::uint32_t k = cov.mixed_faces[o];
                 if (k == j) continue;
