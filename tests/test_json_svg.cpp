@@ -191,3 +191,21 @@ TEST_CASE("SvgWriter: viewBox in pixels, elements, well-formed", "[io][svg]") {
     INFO(why);
     CHECK(svg.finish() == text);
 }
+
+TEST_CASE("SvgWriter: writing into a reused buffer and releasing the text give finish()'s document", "[io][svg]") {
+    auto draw = [](ccm::SvgWriter& svg) {
+        svg.polygon({{0, 0}, {10.5, 0}, {10.5, 7.25}}, {255, 0, 16}, 0.0, {}, 3);
+        svg.line({1, 2}, {3, 4}, {5, 6, 7}, 0.5);
+    };
+    ccm::SvgWriter plain(64, 48);
+    draw(plain);
+    const std::string expected = plain.finish();
+    std::string buffer(100000, 'x');  // old text: dropped, its storage reused
+    const std::size_t capacity = buffer.capacity();
+    ccm::SvgWriter reused(64, 48, std::move(buffer));
+    draw(reused);
+    const std::string released = reused.release();
+    CHECK(released == expected);
+    CHECK(released.capacity() == capacity);
+    CHECK(reused.release() == "</svg>\n");  // the writer was left empty
+}

@@ -135,6 +135,9 @@ private:
 class SvgWriter {
 public:
     SvgWriter(double width, double height);
+    /// The same, writing into `buffer`'s storage (its text is dropped, its capacity reused): a
+    /// caller that writes several documents then takes no new memory for each.
+    SvgWriter(double width, double height, std::string buffer);
     /// A filled polygon; `stroke_width` <= 0 draws no outline. `id` > = 0 adds id="f<id>".
     void polygon(const std::vector<Vec2>& points, Rgb8 fill, double stroke_width = 0.0,
                  Rgb8 stroke = {}, std::int64_t id = -1);
@@ -144,6 +147,9 @@ public:
     void raw(const std::string& markup);
     /// The finished document (closes the root element; call once).
     std::string finish();
+    /// The finished document moved out of the writer, which is left empty: no copy of the
+    /// text, which for a mesh of 10,000 faces is megabytes.
+    std::string release();
 
 private:
     std::string text_;

@@ -65,7 +65,8 @@ struct SvgOptions {
 /// SVG of the mesh: viewBox "0 0 width height" in image pixels (y down), one
 /// <polygon id="f<index>"> per face in index order, filled with its clamped, rounded colour.
 /// Errors: invalid_argument for bad sizes, channels, colour count, or a face with an invalid
-/// vertex index. (Geometry is not validated: use compute_coverage for that.)
+/// vertex index; `out` is then empty. (Geometry is not validated: use compute_coverage for
+/// that.) The text is written into `out`'s storage, so a reused string takes no new memory.
 Status render_svg(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
                   const std::vector<double>& colors, std::int32_t channels, const SvgOptions& options,
                   std::string& out);

@@ -11,6 +11,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <utility>
 
 namespace ccm {
 
@@ -50,9 +51,12 @@ std::string colour(Rgb8 c) {
 
 }  // namespace
 
-SvgWriter::SvgWriter(double width, double height) {
+SvgWriter::SvgWriter(double width, double height) : SvgWriter(width, height, std::string{}) {}
+
+SvgWriter::SvgWriter(double width, double height, std::string buffer) : text_(std::move(buffer)) {
     const std::string w = num(width), h = num(height);
-    text_ = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    text_.clear();
+    text_ += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
             "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
             w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\">\n";
 }
@@ -99,6 +103,13 @@ std::string SvgWriter::finish() {
     // The writer keeps its text, so finish() can be called again (same result plus anything
     // added in between).
     return text_ + "</svg>\n";
+}
+
+std::string SvgWriter::release() {
+    text_ += "</svg>\n";
+    std::string document = std::move(text_);
+    text_.clear();  // a moved-from string is only "valid": make it empty
+    return document;
 }
 
 }  // namespace ccm

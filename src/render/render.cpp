@@ -127,18 +127,20 @@ Status render_coverage(const Coverage& coverage, const std::vector<double>& colo
 Status render_svg(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
                   const std::vector<double>& colors, std::int32_t channels, const SvgOptions& options,
                   std::string& out) {
-    out.clear();
+    out.clear();  // its capacity is the writer's, below
     if (width <= 0 || height <= 0) return bad("svg: empty image size");
     Status st = check_colors(mesh.faces.size(), colors, channels, "svg");
     if (!st) return st;
-    SvgWriter svg(width, height);
+    SvgWriter svg(width, height, std::move(out));
     std::vector<Vec2> pts;
     for (std::size_t j = 0; j < mesh.faces.size(); ++j) {
         pts.clear();
         for (std::uint32_t v : mesh.faces[j]) {
-            if (v >= mesh.vertices.size())
+            if (v >= mesh.vertices.size()) {
+                out.clear();  // it was moved into the writer: empty, as the contract says
                 return bad("svg: face " + std::to_string(j) + " refers to vertex " + std::to_string(v) +
                            " but the mesh has " + std::to_string(mesh.vertices.size()));
+            }
             pts.push_back(mesh.vertices[v]);
         }
         const double* c = &colors[j * channels];
@@ -146,7 +148,7 @@ Status render_svg(const PolygonMesh& mesh, std::int32_t width, std::int32_t heig
                                         : Rgb8{to_byte(c[0]), to_byte(c[0]), to_byte(c[0])};
         svg.polygon(pts, fill, options.stroke_width_px, options.stroke, static_cast<std::int64_t>(j));
     }
-    out = svg.finish();
+    out = svg.release();
     return Status::success();
 }
 
