@@ -134,6 +134,35 @@ TEST_CASE("pipeline: bit-identical on two runs, colour input", "[pipeline]") {
     CHECK(a.nrms > 0);
 }
 
+TEST_CASE("pipeline: without keep_triangles the triangulation is released, its count kept, the rest the same",
+          "[pipeline]") {
+    ccm::Image img;
+    REQUIRE(img.resize(90, 70, 1, ccm::SampleType::u8).ok());
+    for (int y = 0; y < 70; ++y)
+        for (int x = 0; x < 90; ++x)
+            img.bytes[static_cast<std::size_t>(y) * 90 + x] =
+                static_cast<std::uint8_t>((x - 40) * (x - 40) + (y - 30) * (y - 30) < 500 ? 210 : 40 + x);
+    for (const ccm::MergeObjective objective : {ccm::MergeObjective::faithful, ccm::MergeObjective::error}) {
+        ccm::PipelineOptions kept = checked();
+        kept.objective = objective;
+        ccm::PipelineOptions released = kept;
+        released.keep_triangles = false;
+        ccm::PipelineResult a, b;
+        REQUIRE(ccm::run_pipeline(img.view(), kept, a).ok());
+        REQUIRE(ccm::run_pipeline(img.view(), released, b).ok());
+        CHECK(a.triangle_count == a.triangles.triangles.size());
+        CHECK(a.triangle_count > 20);
+        CHECK(b.triangle_count == a.triangle_count);
+        CHECK(b.triangles.triangles.empty());
+        CHECK(b.triangles.vertices.empty());
+        CHECK(b.polygons.faces == a.polygons.faces);
+        REQUIRE(b.polygons.vertices.size() == a.polygons.vertices.size());
+        for (std::size_t i = 0; i < a.polygons.vertices.size(); ++i) CHECK(b.polygons.vertices[i] == a.polygons.vertices[i]);
+        CHECK(b.fit.colors == a.fit.colors);
+        CHECK(b.nrms == a.nrms);
+    }
+}
+
 TEST_CASE("pipeline: seeded noise stays within limits and keeps the guarantees", "[pipeline]") {
     SplitMix64 rng{12345};
     ccm::Image img = gray_image(160, 120, 0);

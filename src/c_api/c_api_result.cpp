@@ -172,7 +172,7 @@ ccm_status ccm_result_stats(ccm_context* context, const ccm_result* result, ccm_
         s.segments = r.segments.size();
         s.graph_vertices = r.graph.vertices.size();
         s.graph_edges = r.graph.segments.size();
-        s.triangles = r.triangles.triangles.size();
+        s.triangles = r.triangle_count;
         s.steiner_points = r.refine_report.steiner_points;
         s.faces = r.polygons.faces.size();
         s.vertices = r.polygons.vertices.size();

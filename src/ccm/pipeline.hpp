@@ -67,6 +67,11 @@ struct PipelineOptions {
     FitOptions fit;
     /// Fit colours and compute nRMS (coverage + least squares). Off: stop after the merge.
     bool fit_colors = true;
+    /// Keep the refined triangulation in PipelineResult::triangles. Off: it is released once the
+    /// merge has used it, before the coverage, where the memory of a large photo's run peaks (a
+    /// busy 4 MP photo's triangulation holds about 5 MB); PipelineResult::triangle_count still
+    /// gives its size.
+    bool keep_triangles = true;
     /// Run every stage's validator on its output (validate_pslg on G, validate_triangulation on
     /// the refined triangulation, validate_convex_mesh on every merged mesh; O(n log n) each, about
     /// as long as the stages they check) and fail with internal_error at the first broken
@@ -118,7 +123,8 @@ struct PipelineResult {
     bool color_edges = false;         ///< LSD ran on the colour gradient (colour input only)
     Pslg graph;                       ///< G, pixel-corner frame, border included
     PslgReport pslg_report;
-    TriMesh triangles;                ///< after refinement
+    TriMesh triangles;                ///< after refinement (empty without options.keep_triangles)
+    std::size_t triangle_count = 0;   ///< triangles.triangles.size() before any release
     TriangulateReport triangulate_report;
     RefineReport refine_report;
     PolygonMesh polygons;             ///< the CCM (or the Voronoi partition), pixel-corner frame

@@ -280,7 +280,7 @@ std::string json_summary(const std::string& path, const PipelineResult& r, const
     j.key("color_edges").value(r.color_edges);
     j.key("graph_vertices").value(static_cast<std::int64_t>(r.graph.vertices.size()));
     j.key("graph_edges").value(static_cast<std::int64_t>(r.graph.segments.size()));
-    j.key("triangles").value(static_cast<std::int64_t>(r.triangles.triangles.size()));
+    j.key("triangles").value(static_cast<std::int64_t>(r.triangle_count));
     j.key("steiner_points").value(static_cast<std::int64_t>(r.refine_report.steiner_points));
     j.key("pslg_budget_exhausted").value(r.pslg_budget_exhausted);
     j.key("refine_budget_exhausted").value(r.refine_budget_exhausted);
@@ -323,7 +323,7 @@ std::string csv_row(const std::string& path, const PipelineResult* r, const Stat
     const auto d = [](double v) { return format_double(v); };
     row += "," + std::to_string(r->width) + "," + std::to_string(r->height) + "," +
            std::to_string(r->segments.size()) + "," + std::to_string(r->graph.segments.size()) + "," +
-           std::to_string(r->triangles.triangles.size()) + "," +
+           std::to_string(r->triangle_count) + "," +
            std::to_string(r->polygons.faces.size()) + "," + d(r->min_angle_deg) + "," + d(r->nrms) +
            "," + (r->nrms_rgb >= 0 ? d(r->nrms_rgb) : std::string()) + "," + d(r->time_ms.lsd) + "," +
            d(r->time_ms.pslg) + "," + d(r->time_ms.triangulate) + "," + d(r->time_ms.merge) + "," +
@@ -501,7 +501,7 @@ void print_report(std::string& out, const std::string& path, const PipelineResul
     appendf(out, "%s: %dx%d, %zu segments, %zu graph edges, %zu triangles, %zu faces, min angle "
                 "%.2f deg, nRMS %.3f %%",
                 path.c_str(), r.width, r.height, r.segments.size(), r.graph.segments.size(),
-                r.triangles.triangles.size(), r.polygons.faces.size(), r.min_angle_deg, r.nrms);
+                r.triangle_count, r.polygons.faces.size(), r.min_angle_deg, r.nrms);
     if (r.nrms_rgb >= 0) appendf(out, " (RGB %.3f %%)", r.nrms_rgb);
     appendf(out, ", %.1f ms\n", r.time_ms.total);
     if (!verbose) return;
@@ -526,7 +526,7 @@ void print_report(std::string& out, const std::string& path, const PipelineResul
                 r.pslg_report.crossings_cut, r.pslg_budget_exhausted ? ", budget exhausted" : "");
     appendf(out, "  triangulate  %8.2f ms  %zu triangles, %zu Steiner points (refine %.2f ms), min "
                 "angle %.2f deg%s\n",
-                r.time_ms.triangulate, r.triangles.triangles.size(), r.refine_report.steiner_points,
+                r.time_ms.triangulate, r.triangle_count, r.refine_report.steiner_points,
                 r.time_ms.refine, r.refine_report.min_angle_deg,
                 r.refine_budget_exhausted ? ", budget exhausted" : "");
     appendf(out, "  merge        %8.2f ms  %zu faces after pass 1, %zu after perturbation (%zu moves, "
@@ -639,13 +639,16 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
     Status st = load_image(path, img, cfg.pipeline.limits);
     PipelineResult r;
     PipelineResult faithful;
+    // Only the explorer page draws the triangulation; the files need its size alone. Released,
+    // it is not held through the coverage and the pictures, where the memory peaks.
+    PipelineOptions options = cfg.pipeline;
+    options.keep_triangles = !cfg.html_path.empty();
     if (st && cfg.both_objectives) {
-        PipelineOptions f = cfg.pipeline;
+        PipelineOptions f = options;
         f.objective = MergeObjective::faithful;
         st = run_pipeline(img.view(), f, faithful);
     }
     const bool beside = st && overlay_beside(cfg, img);
-    PipelineOptions options = cfg.pipeline;
     if (beside) options.fit_colors = false;  // fitted below, beside the overlay
     if (st) st = run_pipeline(img.view(), options, r);
     OverlayBeside overlay;

@@ -410,6 +410,8 @@ Status run_steps(const ImageView& image, const PipelineOptions& options, Pipelin
         if (st) st = triangulation_stage(gray_view, options, result);
         if (st) st = merge_stage(image, options, result);
         if (st) st = check_meshes(options, result);
+        result.triangle_count = result.triangles.triangles.size();
+        if (!options.keep_triangles) result.triangles = TriMesh{};  // before the coverage's peak
     }
     if (st && options.fit_colors) st = fit_stage(image, gray_view, options, result);  // 5. coverage and colours
     result.time_ms.total = ms_since(t_start);
