@@ -180,6 +180,37 @@ TEST_CASE("coverage: random meshes tile exactly and match the oracle", "[coverag
     CHECK(worst <= 1e-12);
 }
 
+// compute_coverage reserves its lists at Σ over the edges of |Δ⌊x⌋| + |Δ⌊y⌋| (docs/coverage.md):
+// that must bound the boundary cells of every mesh, or the lists would grow by copying. Checked on
+// seeded random meshes of every kind, with vertices anywhere, on half and whole pixels.
+TEST_CASE("coverage: the boundary entries never exceed the reserved bound", "[coverage]") {
+    const GridFaces kinds[] = {GridFaces::quads, GridFaces::triangles, GridFaces::hexagons, GridFaces::mixed};
+    const double snaps[] = {0.0, 1.0, 0.5, 0.25};
+    std::size_t meshes = 0;
+    double tightest = 0;
+    for (std::uint64_t seed = 1; seed <= 400; ++seed) {
+        const int w = 17 + static_cast<int>(seed % 23) * 3, h = 13 + static_cast<int>(seed % 17) * 3;
+        const int nx = 2 + static_cast<int>(seed % 8), ny = 2 + static_cast<int>((seed / 8) % 6);
+        const PolygonMesh m = ccm::testing::jittered_grid(w, h, nx, ny, 0.3, seed, kinds[seed % 4],
+                                                          snaps[(seed / 4) % 4]);
+        Coverage c;
+        const Status st = compute_coverage(m, w, h, {}, c);
+        INFO("seed " << seed << ": " << st.message);
+        REQUIRE(st.ok());
+        double bound = 0;
+        for (const auto& f : m.faces)
+            for (std::size_t i = 0; i < f.size(); ++i) {
+                const Vec2 a = m.vertices[f[i]], b = m.vertices[f[(i + 1) % f.size()]];
+                bound += std::fabs(std::floor(b.x) - std::floor(a.x)) + std::fabs(std::floor(b.y) - std::floor(a.y));
+            }
+        REQUIRE(static_cast<double>(c.mixed_faces.size()) <= bound);
+        tightest = std::max(tightest, static_cast<double>(c.mixed_faces.size()) / bound);
+        ++meshes;
+    }
+    CHECK(meshes == 400);
+    CHECK(tightest > 0.5);  // a bound, not a blanket
+}
+
 TEST_CASE("coverage: a large image with small faces far from the origin", "[coverage]") {
     const PolygonMesh m = ccm::testing::jittered_grid(3000, 40, 300, 4, 0.2, 77, GridFaces::triangles);
     Coverage c;

@@ -177,15 +177,22 @@ Status collect_cells(const std::vector<raster::Cell>& cells, std::uint32_t j, st
     return Status::success();
 }
 
-// At most this many boundary cells: an edge from a to b passes through at most
-// |dx| + |dy| + 3 cells, and every boundary cell is on an edge. Pre: check_faces. Reserving it for the lists keeps
-// them from growing by copying; the part never written is never touched, so it costs no memory.
-std::size_t boundary_bound(const PolygonMesh& mesh) {
+// At most this many boundary cells, as the list sizes to reserve. Every boundary cell is on an
+// edge, and an edge from a to b passes through at most 1 + |⌊bx⌋ − ⌊ax⌋| + |⌊by⌋ − ⌊ay⌋| cells,
+// the first and the last of them shared with the edges before and after it. On a busy photo
+// that is about 1.07 times the cells there are. The reserve matters: `ccm run` faults in every
+// page of a large block when it is handed out (src/cli/large_pages.cpp), so the part never
+// written is resident too; and were the lists to grow instead, each growth would copy them.
+// Pre: check_faces.
+std::size_t boundary_bound(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
+                           const CoverageOptions& options) {
     double bound = 0;
     for (const auto& f : mesh.faces) {
-        for (std::size_t i = 0; i < f.size(); ++i) {
-            const Vec2 d = mesh.vertices[f[(i + 1) % f.size()]] - mesh.vertices[f[i]];
-            bound += std::fabs(d.x) + std::fabs(d.y) + 3;
+        Vec2 a = onto_image(mesh.vertices[f.back()], width, height, options.outside_tolerance_px);
+        for (const std::uint32_t vi : f) {
+            const Vec2 b = onto_image(mesh.vertices[vi], width, height, options.outside_tolerance_px);
+            bound += std::fabs(std::floor(b.x) - std::floor(a.x)) + std::fabs(std::floor(b.y) - std::floor(a.y));
+            a = b;
         }
     }
     return static_cast<std::size_t>(std::min(bound, 1e15));
@@ -391,10 +398,12 @@ Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_
     cov.width = width;
     cov.height = height;
     cov.face_count = static_cast<std::uint32_t>(mesh.faces.size());
-    const std::size_t bound = std::min(boundary_bound(mesh), owner.size() * 4);
+    const std::size_t bound = std::min(boundary_bound(mesh, width, height, options), owner.size() * 4);
     cov.mixed_faces.reserve(bound);
     cov.mixed_areas.reserve(bound);
-    cov.mixed_offsets.reserve(std::min(bound, owner.size()) + 1);
+    // A mixed pixel of a tiling has two entries or more (its areas sum to 1, each one below 1;
+    // rounding can make an exception, and then the offsets grow).
+    cov.mixed_offsets.reserve(std::min(bound / 2, owner.size()) + 1);
     cov.mixed_offsets.push_back(0);
     sweep.pixel_first.assign(static_cast<std::size_t>(kRowsPerBand) * width + 2, 0);
     for (std::int32_t y0 = 0; y0 < height; y0 += kRowsPerBand) {
