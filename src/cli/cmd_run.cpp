@@ -362,27 +362,11 @@ void release_free_memory() {
 #endif
 }
 
-// Every output but the overlay: PREFIX.off, PREFIX.json and, with pictures, PREFIX.svg and
-// PREFIX.png (the reconstruction). `text` holds the OFF and then the SVG text; it is the
-// caller's, so that its buffer outlives this call (write_outputs). Releases r.coverage once the
-// reconstruction is drawn (the peak memory of a run is here).
-Status write_mesh_and_colours(const std::string& prefix, const std::string& path, PipelineResult& r,
-                              const RunConfig& cfg, const SegmentationScores* scores, int threads,
-                              std::string& text) {
-    Status st = write_off(r.polygons, text);
-    if (!st) return st;
-    st = write_file(prefix + ".off", text);
-    if (!st) return st;
-    st = write_file(prefix + ".json", json_summary(path, r, cfg, scores));
-    if (!st) return st;
-    if (!cfg.images || r.fit.colors.empty()) return Status::success();
-    st = render_svg(r.polygons, r.width, r.height, r.fit.colors, r.fit.channels, SvgOptions{}, text);
-    if (!st) return st;
-    st = write_file(prefix + ".svg", text);
-    if (!st) return st;
-    text.clear();
+// PREFIX.png, the reconstruction, drawn from r.coverage at the image's size (which it then
+// releases) or from the mesh at another scale.
+Status write_reconstruction(const std::string& prefix, PipelineResult& r, const RunConfig& cfg, int threads) {
     std::int32_t ow = 0, oh = 0;
-    st = scaled_size(r.width, r.height, cfg.scale, cfg.pipeline.limits, ow, oh);
+    Status st = scaled_size(r.width, r.height, cfg.scale, cfg.pipeline.limits, ow, oh);
     if (!st) return st;
     Image rec;
     // At the image's size the pipeline's coverage is the one render_mesh would compute.
@@ -394,6 +378,29 @@ Status write_mesh_and_colours(const std::string& prefix, const std::string& path
     if (!st) return st;
     r.coverage = Coverage{};
     return write_image(rec.view(), prefix + ".png", PngOptions{cfg.png_level, threads});
+}
+
+// Every output but the overlay: with pictures PREFIX.png (the reconstruction) first, then
+// PREFIX.off, PREFIX.json and, with pictures, PREFIX.svg. The reconstruction comes first because
+// it is drawn from the coverage, the largest thing a run holds: the run's peak memory is there,
+// and the texts of the OFF and the SVG (megabytes for a busy photo) are not yet beside it.
+// `text` holds the OFF and then the SVG text; it is the caller's, so that its buffer outlives
+// this call (write_outputs).
+Status write_mesh_and_colours(const std::string& prefix, const std::string& path, PipelineResult& r,
+                              const RunConfig& cfg, const SegmentationScores* scores, int threads,
+                              std::string& text) {
+    const bool pictures = cfg.images && !r.fit.colors.empty();
+    Status st = pictures ? write_reconstruction(prefix, r, cfg, threads) : Status::success();
+    if (!st) return st;
+    st = write_off(r.polygons, text);
+    if (!st) return st;
+    st = write_file(prefix + ".off", text);
+    if (!st) return st;
+    st = write_file(prefix + ".json", json_summary(path, r, cfg, scores));
+    if (!st || !pictures) return st;
+    st = render_svg(r.polygons, r.width, r.height, r.fit.colors, r.fit.channels, SvgOptions{}, text);
+    if (!st) return st;
+    return write_file(prefix + ".svg", text);
 }
 
 // PREFIX-overlay.png: the mesh over the photo (with pictures only; the callers decide). Needs the
@@ -649,14 +656,18 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
         st = run_pipeline(img.view(), f, faithful);
     }
     const bool beside = st && overlay_beside(cfg, img);
-    if (beside) options.fit_colors = false;  // fitted below, beside the overlay
+    // The colours are fitted below, on their own: after the memory the stages before left free
+    // is given back (the coverage's per-pixel arrays come next, the run's peak), and beside the
+    // overlay when it is drawn there. The same bits as in run_pipeline.
+    options.fit_colors = false;
     if (st) st = run_pipeline(img.view(), options, r);
+    release_free_memory();
     OverlayBeside overlay;
     if (st && beside) {
         overlay.start(prefix, img, r.polygons, cfg);
         options.threads = cfg.pipeline.threads - 1;  // one thread is the overlay's
-        st = fit_pipeline_colors(img.view(), options, r);
     }
+    if (st && cfg.pipeline.fit_colors) st = fit_pipeline_colors(img.view(), options, r);
     SegmentationScores scores;
     const bool scored = !cfg.gt_path.empty();
     // The metrics and the explorer page read r.coverage, which write_outputs releases.
