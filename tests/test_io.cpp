@@ -11,6 +11,7 @@
 #include "support/data_paths.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -496,6 +497,72 @@ TEST_CASE("write_image streams a PNG: the file has encode_png's bytes", "[io][pn
     CHECK(contains(s.message, "refused.png"));
     CHECK_FALSE(file_exists(dir + "/refused.png"));
     CHECK_FALSE(file_exists(dir + "/refused.png.tmp"));
+    ccm_test::run_command("rm -rf " + ccm_test::shell_quote(dir));
+}
+
+TEST_CASE("write_png_rows: rows made band by band give write_image's file; errors leave no file", "[io][png][file]") {
+    const std::string dir = ccm_test::make_temp_dir("io_rows");
+    std::uint64_t seed = 777;
+    struct Shape {
+        std::int32_t w, h, c;
+    };
+    // Several bands (3000 x 1500 is 18 of them), every channel count, and a tiny image.
+    const Shape shapes[] = {{3000, 1500, 1}, {301, 700, 2}, {640, 480, 3}, {250, 1100, 4}, {9, 5, 3}};
+    for (const Shape& shape : shapes) {
+        const ccm::Image img = make_mixed_image(shape.w, shape.h, shape.c, ccm::SampleType::u8, seed++);
+        const std::size_t row_bytes = static_cast<std::size_t>(shape.w) * shape.c;
+        std::atomic<int> calls{0};
+        const ccm::PngRowSource rows = [&](std::int32_t y0, std::int32_t y1, std::uint8_t* dst) {
+            ++calls;
+            if (y0 < 0 || y1 > shape.h || y0 >= y1)
+                return ccm::Status::error(ccm::StatusCode::internal_error, "rows out of range");
+            std::memcpy(dst, img.bytes.data() + static_cast<std::size_t>(y0) * row_bytes,
+                        static_cast<std::size_t>(y1 - y0) * row_bytes);
+            return ccm::Status::success();
+        };
+        for (const int level : {1, 6})
+            for (const int threads : {1, 2, 3}) {
+                ccm::PngOptions options;
+                options.level = level;
+                options.threads = threads;
+                const std::string whole = dir + "/whole.png", made = dir + "/rows.png";
+                REQUIRE(ccm::write_image(img.view(), whole, options).ok());
+                calls = 0;
+                const ccm::Status st = ccm::write_png_rows(shape.w, shape.h, shape.c, rows, made, options);
+                INFO(shape.w << "x" << shape.h << "x" << shape.c << ", level " << level << ", threads " << threads
+                             << ": " << st.message);
+                REQUIRE(st.ok());
+                CHECK(calls > 0);
+                CHECK(same_bytes(read_bytes(made), read_bytes(whole)));
+                CHECK_FALSE(file_exists(made + ".tmp"));
+            }
+    }
+    const std::string path = dir + "/bad.png";
+    const ccm::PngRowSource zeros = [](std::int32_t y0, std::int32_t y1, std::uint8_t* dst) {
+        std::memset(dst, 0, static_cast<std::size_t>(y1 - y0) * 10);
+        return ccm::Status::success();
+    };
+    CHECK(ccm::write_png_rows(0, 5, 1, zeros, path, {}).code == ccm::StatusCode::invalid_argument);
+    CHECK(ccm::write_png_rows(10, 5, 5, zeros, path, {}).code == ccm::StatusCode::invalid_argument);
+    CHECK(ccm::write_png_rows(10, 5, 1, ccm::PngRowSource{}, path, {}).code == ccm::StatusCode::invalid_argument);
+    ccm::PngOptions no_threads;
+    no_threads.threads = 0;
+    CHECK(ccm::write_png_rows(10, 5, 1, zeros, path, no_threads).code == ccm::StatusCode::invalid_argument);
+    // A source that fails in the third band of 18: its Status, and nothing left at the path.
+    const ccm::PngRowSource failing = [](std::int32_t y0, std::int32_t y1, std::uint8_t* dst) {
+        if (y0 >= 200) return ccm::Status::error(ccm::StatusCode::io_error, "the source ran dry");
+        std::memset(dst, 7, static_cast<std::size_t>(y1 - y0) * 3000);
+        return ccm::Status::success();
+    };
+    for (const int threads : {1, 3}) {
+        ccm::PngOptions options;
+        options.threads = threads;
+        const ccm::Status st = ccm::write_png_rows(3000, 1500, 1, failing, path, options);
+        CHECK(st.code == ccm::StatusCode::io_error);
+        CHECK(contains(st.message, "ran dry"));
+        CHECK_FALSE(file_exists(path));
+        CHECK_FALSE(file_exists(path + ".tmp"));
+    }
     ccm_test::run_command("rm -rf " + ccm_test::shell_quote(dir));
 }
 

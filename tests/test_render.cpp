@@ -6,10 +6,13 @@
 #include "ccm/render.hpp"
 #include "render/to_byte.hpp"
 #include "support/polygon_meshes.hpp"
+#include "support/run_command.hpp"
 
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
+#include <vector>
 
 using namespace ccm;
 using ccm::testing::GridFaces;
@@ -147,6 +150,43 @@ TEST_CASE("render: render_coverage equals render_mesh at the image size", "[rend
     }
     Image img;
     CHECK(render_coverage(Coverage{}, {}, 1, img).code == StatusCode::invalid_argument);
+}
+
+TEST_CASE("render: write_coverage_png writes the bytes of render_coverage's picture", "[render][png]") {
+    const std::string dir = ccm_test::make_temp_dir("render_png");
+    // 700 x 500: a colour picture of several PNG bands; 37 x 23: one band.
+    const int sizes[][2] = {{700, 500}, {37, 23}};
+    std::uint64_t seed = 5;
+    for (const auto& size : sizes) {
+        const int w = size[0], h = size[1];
+        const PolygonMesh m = ccm::testing::jittered_grid(w, h, 20, 14, 0.3, seed, GridFaces::mixed);
+        ccm::testing::SplitMix64 rng(seed++);
+        Coverage cov;
+        REQUIRE(compute_coverage(m, w, h, {}, cov).ok());
+        for (const int channels : {1, 3}) {
+            std::vector<double> colors(m.faces.size() * channels);
+            for (double& c : colors) c = rng.uniform(-20, 280);
+            Image picture;
+            REQUIRE(render_coverage(cov, colors, channels, picture).ok());
+            for (const int threads : {1, 2, 3}) {
+                PngOptions options;
+                options.threads = threads;
+                const std::string whole = dir + "/whole.png", streamed = dir + "/streamed.png";
+                REQUIRE(write_image(picture.view(), whole, options).ok());
+                REQUIRE(write_coverage_png(cov, colors, channels, streamed, options).ok());
+                std::vector<std::uint8_t> a, b;
+                REQUIRE(read_file(whole, a).ok());
+                REQUIRE(read_file(streamed, b).ok());
+                INFO(w << "x" << h << ", " << channels << " channels, " << threads << " threads");
+                CHECK(a.size() > 100);
+                CHECK(a == b);
+            }
+        }
+        const std::vector<double> wrong(m.faces.size() * 2 + 1, 1.0);
+        CHECK(write_coverage_png(cov, wrong, 1, dir + "/x.png", {}).code == StatusCode::invalid_argument);
+    }
+    CHECK(write_coverage_png(Coverage{}, {}, 1, dir + "/x.png", {}).code == StatusCode::invalid_argument);
+    ccm_test::run_command("rm -rf " + ccm_test::shell_quote(dir));
 }
 
 TEST_CASE("render: SVG has one polygon per face with its index and colour", "[render]") {

@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,19 @@ struct PngOptions {
     int threads = 1;
 };
 Status encode_png(const ImageView& image, const PngOptions& options, std::vector<std::uint8_t>& out);
+/// Rows [y0, y1) of an 8-bit image, tightly packed (width · channels bytes a row), written into
+/// `dst`, for write_png_rows. It is called for a band of rows at a time, from up to
+/// PngOptions::threads threads at once (so it must be safe to call concurrently), and the row
+/// above each band but the first is asked for again with it; the same rows must always get the
+/// same bytes. An error ends the file's writing with that Status.
+using PngRowSource = std::function<Status(std::int32_t y0, std::int32_t y1, std::uint8_t* dst)>;
+/// A PNG file of a width x height 8-bit image of 1..4 channels whose rows `rows` makes as the
+/// encoder needs them, a band of about 256 KiB at a time: the bytes write_image gives for the
+/// whole image, which is never held. For an image made only to be written, such as a mesh's
+/// reconstruction (render.hpp, write_coverage_png). Written atomically, as write_image.
+/// invalid_argument for a bad size, channel count, options or an empty source.
+Status write_png_rows(std::int32_t width, std::int32_t height, std::int32_t channels, const PngRowSource& rows,
+                      const std::string& path, const PngOptions& options);
 /// Encode by the extension of `path` (.png, .pgm, .ppm, .pnm; case-insensitive) and write it.
 /// invalid_argument for any other extension.
 Status write_image(const ImageView& image, const std::string& path);

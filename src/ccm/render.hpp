@@ -57,6 +57,13 @@ Status render_mesh(const PolygonMesh& mesh, std::int32_t width, std::int32_t hei
 Status render_coverage(const Coverage& coverage, const std::vector<double>& colors, std::int32_t channels,
                        Image& out, int threads = 1);
 
+/// render_coverage's picture written as a PNG file, its rows made band by band as the encoder
+/// takes them (write_png_rows, io.hpp, on options.threads threads): the bytes of write_image
+/// on render_coverage's image, which is never held (1 or 3 bytes per pixel: 12 MB for a 4 MP
+/// colour photo). Errors: render_coverage's, then write_image's.
+Status write_coverage_png(const Coverage& coverage, const std::vector<double>& colors, std::int32_t channels,
+                          const std::string& path, const PngOptions& options);
+
 struct SvgOptions {
     double stroke_width_px = 0.0;  ///< > 0: outline every face
     Rgb8 stroke{0, 0, 0};

@@ -362,22 +362,26 @@ void release_free_memory() {
 #endif
 }
 
-// PREFIX.png, the reconstruction, drawn from r.coverage at the image's size (which it then
-// releases) or from the mesh at another scale.
+// PREFIX.png, the reconstruction: at the image's size drawn from r.coverage band by band as
+// its PNG is encoded, the picture never held whole (r.coverage is then released); at another
+// scale drawn from the mesh.
 Status write_reconstruction(const std::string& prefix, PipelineResult& r, const RunConfig& cfg, int threads) {
     std::int32_t ow = 0, oh = 0;
     Status st = scaled_size(r.width, r.height, cfg.scale, cfg.pipeline.limits, ow, oh);
     if (!st) return st;
-    Image rec;
+    const PngOptions png{cfg.png_level, threads};
     // At the image's size the pipeline's coverage is the one render_mesh would compute.
-    const bool same_size = ow == r.width && oh == r.height && r.coverage.width == ow && r.coverage.height == oh;
+    if (ow == r.width && oh == r.height && r.coverage.width == ow && r.coverage.height == oh) {
+        st = write_coverage_png(r.coverage, r.fit.colors, r.fit.channels, prefix + ".png", png);
+        r.coverage = Coverage{};
+        return st;
+    }
+    Image rec;
     RenderOptions ropt;
     ropt.threads = threads;
-    st = same_size ? render_coverage(r.coverage, r.fit.colors, r.fit.channels, rec, ropt.threads)
-                   : render_mesh(r.polygons, r.width, r.height, r.fit.colors, r.fit.channels, ow, oh, ropt, rec);
+    st = render_mesh(r.polygons, r.width, r.height, r.fit.colors, r.fit.channels, ow, oh, ropt, rec);
     if (!st) return st;
-    r.coverage = Coverage{};
-    return write_image(rec.view(), prefix + ".png", PngOptions{cfg.png_level, threads});
+    return write_image(rec.view(), prefix + ".png", png);
 }
 
 // Every output but the overlay: with pictures PREFIX.png (the reconstruction) first, then

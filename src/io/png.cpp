@@ -270,6 +270,7 @@ constexpr std::size_t kPngBandBytes = std::size_t{1} << 18;
 // the current and the previous row in PNG's big-endian byte order.
 struct PngBandScratch {
     std::vector<std::uint8_t> filtered, row, up;
+    std::vector<std::uint8_t> rows;  // a band's rows from a row source (write_png_rows)
 };
 
 // One band's part of the zlib stream, framed as IDAT chunks (all but the last band), with the
@@ -278,6 +279,7 @@ struct PngBand {
     std::vector<std::uint8_t> chunks;
     std::uint32_t adler = 1;
     std::size_t size = 0;
+    Status status = Status::success();  // of its rows' source
 };
 
 // Row y as PNG stores it (section 7.1): 8-bit rows are the image's own bytes; 16-bit samples are
@@ -295,15 +297,19 @@ const std::uint8_t* png_scanline(const ImageView& image, std::size_t y, std::siz
     return scratch.data();
 }
 
-// Rows [y0, y1) filtered into dst: per row a filter-type byte, then the row filtered with the
-// type of the lowest score (section 7.3, 12.8); ties keep the lower type.
-void filter_band(const ImageView& image, std::size_t y0, std::size_t y1, std::size_t row_bytes, std::size_t bpp,
+// A band's rows filtered into dst: per row a filter-type byte, then the row filtered with the
+// type of the lowest score (section 7.3, 12.8); ties keep the lower type. `rows` shows the
+// band's rows, after the row above the band when `has_up` (every band but the first): that
+// row is the first filter's `up`.
+void filter_band(const ImageView& rows, bool has_up, std::size_t row_bytes, std::size_t bpp,
                  std::size_t sample_step, PngBandScratch& scratch, std::uint8_t* dst) {
     scratch.row.resize(row_bytes);
     scratch.up.assign(row_bytes, 0);
-    const std::uint8_t* up = y0 > 0 ? png_scanline(image, y0 - 1, row_bytes, scratch.up) : scratch.up.data();
-    for (std::size_t y = y0; y < y1; ++y, dst += row_bytes + 1) {
-        const std::uint8_t* row = png_scanline(image, y, row_bytes, scratch.row);
+    const std::size_t n = static_cast<std::size_t>(rows.height);
+    std::size_t y = 0;
+    const std::uint8_t* up = has_up ? png_scanline(rows, y++, row_bytes, scratch.up) : scratch.up.data();
+    for (; y < n; ++y, dst += row_bytes + 1) {
+        const std::uint8_t* row = png_scanline(rows, y, row_bytes, scratch.row);
         std::uint64_t cost[5];
         if (sample_step == 1)
             filter_costs(row, up, row_bytes, bpp, cost);
@@ -314,7 +320,7 @@ void filter_band(const ImageView& image, std::size_t y0, std::size_t y1, std::si
             if (cost[t] < cost[best]) best = t;
         dst[0] = static_cast<std::uint8_t>(best);
         filter_row(best, row, up, row_bytes, bpp, dst + 1);
-        if (image.type == SampleType::u16) {
+        if (rows.type == SampleType::u16) {
             // The converted row becomes the next row's `up`: swap the buffers, not the bytes.
             scratch.row.swap(scratch.up);
             up = scratch.up.data();
@@ -347,22 +353,26 @@ void write_png_header(const ImageView& image, std::vector<std::uint8_t>& out) {
 // size, and start the threads once per 2 MiB of scanlines.
 constexpr std::size_t kBandsPerGroup = 8;
 
-// The PNG of `image` (checked by the caller: 8- or 16-bit, valid, of a size whose scanlines
-// fit a size_t), its bytes handed in order to emit(const std::uint8_t*, std::size_t), which
-// returns a Status. Bands of whole rows, compressed on their own and joined by sync flushes
-// (deflate_piece) into one zlib stream: the first band carries the zlib header, the last the
-// final block and the Adler-32 of the whole, combined from the bands' own. The bands are made
-// kBandsPerGroup at a time on up to `threads` threads and emitted as soon as their group is
-// done, so what is held is one group's compressed bands, never the whole file.
-template <typename Emit>
-Status encode_png_bands(const ImageView& image, const detail::DeflateOptions& options, int threads, Emit&& emit) {
-    const std::size_t w = static_cast<std::size_t>(image.width), h = static_cast<std::size_t>(image.height);
-    const std::size_t nc = static_cast<std::size_t>(image.channels);
-    const std::size_t bpp = nc * (image.type == SampleType::u16 ? 2 : 1);  // bytes per pixel, the filters' unit
+// The PNG of an image of the size, channels and sample type of `shape` (checked by the caller:
+// 8- or 16-bit, of a size whose scanlines fit a size_t), its bytes handed in order to
+// emit(const std::uint8_t*, std::size_t), which returns a Status. The image's rows come from
+// rows(y0, y1, scratch, view), which returns a Status and sets `view` to rows [y0, y1) of the
+// image (scratch: the calling worker's, for rows it makes). Bands of whole rows, compressed on
+// their own and joined by sync flushes (deflate_piece) into one zlib stream: the first band
+// carries the zlib header, the last the final block and the Adler-32 of the whole, combined
+// from the bands' own. The bands are made kBandsPerGroup at a time on up to `threads` threads
+// and emitted as soon as their group is done, so what is held is one group's compressed bands,
+// never the whole file.
+template <typename Rows, typename Emit>
+Status encode_png_bands(const ImageView& shape, Rows&& rows, const detail::DeflateOptions& options, int threads,
+                        Emit&& emit) {
+    const std::size_t w = static_cast<std::size_t>(shape.width), h = static_cast<std::size_t>(shape.height);
+    const std::size_t nc = static_cast<std::size_t>(shape.channels);
+    const std::size_t bpp = nc * (shape.type == SampleType::u16 ? 2 : 1);  // bytes per pixel, the filters' unit
     const std::size_t row_bytes = w * bpp;
 
     std::vector<std::uint8_t> header;
-    write_png_header(image, header);
+    write_png_header(shape, header);
     Status st = emit(header.data(), header.size());
     if (!st) return st;
 
@@ -383,9 +393,12 @@ Status encode_png_bands(const ImageView& image, const detail::DeflateOptions& op
             PngBand& piece = group[g];
             piece.chunks.clear();  // keeps its room for the next group
             piece.size = (y1 - y0) * (row_bytes + 1);
+            ImageView band;
+            piece.status = rows(b == 0 ? 0 : y0 - 1, y1, sc, band);  // with the row above, for its filter
+            if (!piece.status) return;
             // Every byte is written by filter_band, so resize's zeros are only paid once a thread.
             if (sc.filtered.size() < piece.size) sc.filtered.resize(piece.size);
-            filter_band(image, y0, y1, row_bytes, bpp, step, sc, sc.filtered.data());
+            filter_band(band, b > 0, row_bytes, bpp, step, sc, sc.filtered.data());
             piece.adler = detail::adler32(sc.filtered.data(), piece.size);
             if (b == 0) {
                 // CMF 0x78: deflate with a 32 KiB window; FLG 0x9C: default level, no dictionary,
@@ -399,6 +412,7 @@ Status encode_png_bands(const ImageView& image, const detail::DeflateOptions& op
         });
         for (std::size_t g = 0; g < count; ++g) {
             PngBand& piece = group[g];
+            if (!piece.status) return piece.status;
             adler = first + g == 0 ? piece.adler : detail::adler32_combine(adler, piece.adler, piece.size);
             if (first + g + 1 == bands) {  // the stream's end: the Adler-32 of the whole
                 for (int shift = 24; shift >= 0; shift -= 8)
@@ -412,6 +426,16 @@ Status encode_png_bands(const ImageView& image, const detail::DeflateOptions& op
     std::vector<std::uint8_t> end;
     write_chunk(end, "IEND", nullptr, 0);
     return emit(end.data(), end.size());
+}
+
+// The rows of a whole image, for encode_png_bands: a view into it, nothing copied.
+auto rows_of(const ImageView& image) {
+    return [image](std::size_t y0, std::size_t y1, PngBandScratch&, ImageView& band) {
+        band = image;
+        band.data = image.row(static_cast<std::int32_t>(y0));
+        band.height = static_cast<std::int32_t>(y1 - y0);
+        return Status::success();
+    };
 }
 
 // The checks of encode_png_with and write_png_file; a float image is converted to 8 bits into
@@ -445,7 +469,7 @@ Status detail::encode_png_with(const ImageView& image, const DeflateOptions& opt
     ImageView view;
     Status s = check_png_input(image, threads, u8, view);
     if (!s) return s;
-    return encode_png_bands(view, options, threads, [&out](const std::uint8_t* data, std::size_t size) {
+    return encode_png_bands(view, rows_of(view), options, threads, [&out](const std::uint8_t* data, std::size_t size) {
         out.insert(out.end(), data, data + size);
         return Status::success();
     });
@@ -460,7 +484,41 @@ Status detail::write_png_file(const ImageView& image, const PngOptions& options,
     FileWriter file;
     s = file.open(path);
     if (s) {
-        s = encode_png_bands(view, png_deflate_options(options.level), options.threads,
+        s = encode_png_bands(view, rows_of(view), png_deflate_options(options.level), options.threads,
+                             [&file](const std::uint8_t* data, std::size_t size) { return file.append(data, size); });
+    }
+    if (s) s = file.commit();
+    return s;
+}
+
+Status write_png_rows(std::int32_t width, std::int32_t height, std::int32_t channels, const PngRowSource& rows,
+                      const std::string& path, const PngOptions& options) {
+    Status s = check_png_options(options);
+    if (s && (width <= 0 || height <= 0 || channels < 1 || channels > 4 || !rows))
+        s = Status::error(StatusCode::invalid_argument,
+                          "PNG encoder: a " + std::to_string(width) + "x" + std::to_string(height) + " image of " +
+                              std::to_string(channels) + " channels (needs a size >= 1, 1..4 channels and a row source)");
+    const std::size_t row_bytes = static_cast<std::size_t>(std::max(width, 0)) * static_cast<std::size_t>(std::max(channels, 0));
+    if (s && row_bytes + 1 > (std::numeric_limits<std::size_t>::max() - 1) / static_cast<std::size_t>(height))
+        s = Status::error(StatusCode::limit_exceeded, "PNG encoder: image too large to encode");
+    if (!s) return Status::error(s.code, path + ": " + s.message);
+    ImageView shape;
+    shape.width = width;
+    shape.height = height;
+    shape.channels = channels;
+    shape.type = SampleType::u8;
+    shape.stride_bytes = static_cast<std::ptrdiff_t>(row_bytes);
+    auto made_rows = [&](std::size_t y0, std::size_t y1, PngBandScratch& sc, ImageView& band) {
+        sc.rows.resize((y1 - y0) * row_bytes);
+        band = shape;
+        band.data = sc.rows.data();
+        band.height = static_cast<std::int32_t>(y1 - y0);
+        return rows(static_cast<std::int32_t>(y0), static_cast<std::int32_t>(y1), sc.rows.data());
+    };
+    detail::FileWriter file;
+    s = file.open(path);
+    if (s) {
+        s = encode_png_bands(shape, made_rows, detail::png_deflate_options(options.level), options.threads,
                              [&file](const std::uint8_t* data, std::size_t size) { return file.append(data, size); });
     }
     if (s) s = file.commit();

@@ -38,8 +38,23 @@ Status check_colors(std::size_t faces, const std::vector<double>& colors, std::i
     return Status::success();
 }
 
-// Each pixel: Σ area × colour over the faces covering it, rounded (the box filter). Pixels are
-// independent, so bands of rows run on `threads` threads with the same bytes.
+// Rows [y0, y1) of the reconstruction into dst (tightly packed): each pixel Σ area × colour over
+// the faces covering it, rounded (the box filter).
+void fill_rows(const Coverage& cov, const std::vector<double>& colors, std::int32_t channels, std::size_t y0,
+               std::size_t y1, std::uint8_t* dst) {
+    const std::size_t w = static_cast<std::size_t>(cov.width);
+    for (std::size_t p = y0 * w; p < y1 * w; ++p, dst += channels) {
+        const PixelCoverage pc = cov.at(p);
+        for (std::int32_t c = 0; c < channels; ++c) {
+            double v = 0;
+            for (std::uint32_t k = 0; k < pc.count; ++k) v += pc.areas[k] * colors[pc.faces[k] * channels + c];
+            dst[c] = to_byte(v);
+        }
+    }
+}
+
+// The whole reconstruction. Pixels are independent, so bands of rows run on `threads` threads
+// with the same bytes.
 Status fill_from_coverage(const Coverage& cov, const std::vector<double>& colors, std::int32_t channels,
                           const Limits& limits, int threads, Image& out) {
     if (threads < 1) return bad("render: threads must be >= 1");
@@ -51,16 +66,16 @@ Status fill_from_coverage(const Coverage& cov, const std::vector<double>& colors
     detail::parallel_for(threads, detail::band_count(h), [&](std::size_t band, std::size_t) {
         const std::size_t y0 = band * detail::kRowsPerBand;
         const std::size_t y1 = std::min(h, y0 + detail::kRowsPerBand);
-        for (std::size_t p = y0 * w; p < y1 * w; ++p) {
-            const PixelCoverage pc = cov.at(p);
-            for (std::int32_t c = 0; c < channels; ++c) {
-                double v = 0;
-                for (std::uint32_t k = 0; k < pc.count; ++k) v += pc.areas[k] * colors[pc.faces[k] * channels + c];
-                px[p * channels + c] = to_byte(v);
-            }
-        }
+        fill_rows(cov, colors, channels, y0, y1, px + y0 * w * static_cast<std::size_t>(channels));
     });
     return Status::success();
+}
+
+// render_coverage's checks of its inputs.
+Status check_coverage_colors(const Coverage& coverage, const std::vector<double>& colors, std::int32_t channels) {
+    if (coverage.width <= 0 || coverage.height <= 0 || coverage.pixel_face.size() != coverage.pixel_count())
+        return bad("render: the coverage is empty or inconsistent");
+    return check_colors(coverage.face_count, colors, channels, "render");
 }
 
 }  // namespace
@@ -114,14 +129,25 @@ Status render_mesh(const PolygonMesh& mesh, std::int32_t width, std::int32_t hei
 Status render_coverage(const Coverage& coverage, const std::vector<double>& colors, std::int32_t channels,
                        Image& out, int threads) {
     out = Image{};
-    if (coverage.width <= 0 || coverage.height <= 0 || coverage.pixel_face.size() != coverage.pixel_count())
-        return bad("render: the coverage is empty or inconsistent");
-    Status st = check_colors(coverage.face_count, colors, channels, "render");
+    Status st = check_coverage_colors(coverage, colors, channels);
     if (!st) return st;
     Limits any;
     any.max_pixels = std::int64_t{1} << 40;
     any.max_dimension = 1 << 30;
     return fill_from_coverage(coverage, colors, channels, any, threads, out);
+}
+
+Status write_coverage_png(const Coverage& coverage, const std::vector<double>& colors, std::int32_t channels,
+                          const std::string& path, const PngOptions& options) {
+    const Status st = check_coverage_colors(coverage, colors, channels);
+    if (!st) return st;
+    return write_png_rows(coverage.width, coverage.height, channels,
+                          [&](std::int32_t y0, std::int32_t y1, std::uint8_t* dst) {
+                              fill_rows(coverage, colors, channels, static_cast<std::size_t>(y0),
+                                        static_cast<std::size_t>(y1), dst);
+                              return Status::success();
+                          },
+                          path, options);
 }
 
 Status render_svg(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
