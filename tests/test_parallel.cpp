@@ -17,6 +17,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <new>
 #include <string>
 #include <vector>
@@ -152,6 +153,17 @@ TEST_CASE("parallel: the pipeline, its colour fit and its render are the same fo
             REQUIRE(ccm::run_pipeline(image.view(), options, r).ok());
             ccm::Image render;
             REQUIRE(ccm::render_coverage(r.coverage, r.fit.colors, r.fit.channels, render, threads).ok());
+            // The reconstruction's PNG made band by band on the encoder's threads (write_png_rows).
+            const std::string png_path =
+                (std::filesystem::temp_directory_path() / ("ccm_parallel_rows_" + std::to_string(threads) + ".png"))
+                    .string();
+            ccm::PngOptions png;
+            png.threads = threads;
+            REQUIRE(ccm::write_coverage_png(r.coverage, r.fit.colors, r.fit.channels, png_path, png).ok());
+            std::vector<std::uint8_t> png_bytes;
+            REQUIRE(ccm::read_file(png_path, png_bytes).ok());
+            std::filesystem::remove(png_path);
+            render.bytes.insert(render.bytes.end(), png_bytes.begin(), png_bytes.end());
             ccm::RenderOptions ropt;
             ropt.threads = threads;
             ccm::Image rescaled;
