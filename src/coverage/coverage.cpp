@@ -220,7 +220,7 @@ struct BandSweep {
     std::vector<raster::Record> pieces;
     std::vector<raster::Cell> cells;
     std::vector<raster::Run> runs;
-    std::vector<BandCell> band, by_pixel;  // the band's boundary cells: in face order, by pixel
+    std::vector<BandCell> band, by_pixel;  // the band's boundary cells: as swept, by pixel
     std::vector<std::uint32_t> pixel_first;  // kRowsPerBand * width + 2 zeros between bands
 };
 
@@ -300,7 +300,8 @@ Status sweep_band(std::int32_t y0, std::int32_t y1, std::int32_t width, std::int
 }
 
 // The band's boundary cells in pixel order, into sweep.by_pixel: a counting sort over the
-// pixels the cells span.
+// pixels the cells span. (The faces of a pixel are then in the order the active faces were
+// swept; assemble_band puts them in face order.)
 void sort_by_pixel(BandSweep& sweep) {
     const std::vector<BandCell>& band = sweep.band;
     std::vector<std::uint32_t>& first = sweep.pixel_first;
