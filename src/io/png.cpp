@@ -438,6 +438,23 @@ auto rows_of(const ImageView& image) {
     };
 }
 
+// Whether `height` scanlines of `row_bytes` bytes, each after its filter byte, fit a size_t.
+bool scanlines_fit(std::size_t row_bytes, std::size_t height) {
+    return row_bytes + 1 <= (std::numeric_limits<std::size_t>::max() - 1) / height;
+}
+
+// encode_png_bands into the file at `path`, written as a FileWriter: replaced only when complete.
+template <typename Rows>
+Status encode_png_file(const ImageView& shape, Rows&& rows, const PngOptions& options, const std::string& path) {
+    detail::FileWriter file;
+    Status s = file.open(path);
+    if (s)
+        s = encode_png_bands(shape, rows, detail::png_deflate_options(options.level), options.threads,
+                             [&file](const std::uint8_t* data, std::size_t size) { return file.append(data, size); });
+    if (s) s = file.commit();
+    return s;
+}
+
 // The checks of encode_png_with and write_png_file; a float image is converted to 8 bits into
 // `u8` and `view` then shows it.
 Status check_png_input(const ImageView& image, int threads, Image& u8, ImageView& view) {
@@ -455,7 +472,7 @@ Status check_png_input(const ImageView& image, int threads, Image& u8, ImageView
     }
     const std::size_t bpp = static_cast<std::size_t>(view.channels) * (view.type == SampleType::u16 ? 2 : 1);
     const std::size_t row_bytes = static_cast<std::size_t>(view.width) * bpp;
-    if (row_bytes + 1 > (std::numeric_limits<std::size_t>::max() - 1) / static_cast<std::size_t>(view.height))
+    if (!scanlines_fit(row_bytes, static_cast<std::size_t>(view.height)))
         return Status::error(StatusCode::limit_exceeded, "PNG encoder input: image too large to encode");
     return Status::success();
 }
@@ -481,14 +498,7 @@ Status detail::write_png_file(const ImageView& image, const PngOptions& options,
     ImageView view;
     if (s) s = check_png_input(image, options.threads, u8, view);
     if (!s) return Status::error(s.code, path + ": " + s.message);
-    FileWriter file;
-    s = file.open(path);
-    if (s) {
-        s = encode_png_bands(view, rows_of(view), png_deflate_options(options.level), options.threads,
-                             [&file](const std::uint8_t* data, std::size_t size) { return file.append(data, size); });
-    }
-    if (s) s = file.commit();
-    return s;
+    return encode_png_file(view, rows_of(view), options, path);
 }
 
 Status write_png_rows(std::int32_t width, std::int32_t height, std::int32_t channels, const PngRowSource& rows,
@@ -499,7 +509,7 @@ Status write_png_rows(std::int32_t width, std::int32_t height, std::int32_t chan
                           "PNG encoder: a " + std::to_string(width) + "x" + std::to_string(height) + " image of " +
                               std::to_string(channels) + " channels (needs a size >= 1, 1..4 channels and a row source)");
     const std::size_t row_bytes = static_cast<std::size_t>(std::max(width, 0)) * static_cast<std::size_t>(std::max(channels, 0));
-    if (s && row_bytes + 1 > (std::numeric_limits<std::size_t>::max() - 1) / static_cast<std::size_t>(height))
+    if (s && !scanlines_fit(row_bytes, static_cast<std::size_t>(height)))
         s = Status::error(StatusCode::limit_exceeded, "PNG encoder: image too large to encode");
     if (!s) return Status::error(s.code, path + ": " + s.message);
     ImageView shape;
@@ -515,14 +525,7 @@ Status write_png_rows(std::int32_t width, std::int32_t height, std::int32_t chan
         band.height = static_cast<std::int32_t>(y1 - y0);
         return rows(static_cast<std::int32_t>(y0), static_cast<std::int32_t>(y1), sc.rows.data());
     };
-    detail::FileWriter file;
-    s = file.open(path);
-    if (s) {
-        s = encode_png_bands(shape, made_rows, detail::png_deflate_options(options.level), options.threads,
-                             [&file](const std::uint8_t* data, std::size_t size) { return file.append(data, size); });
-    }
-    if (s) s = file.commit();
-    return s;
+    return encode_png_file(shape, made_rows, options, path);
 }
 
 }  // namespace ccm
