@@ -681,7 +681,7 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
         st = stage_explorer_html(path, img, r, cfg.pipeline, json_summary(path, r, cfg, scored ? &scores : nullptr), page);
         if (st) st = write_file(cfg.html_path, page);
     }
-    release_free_memory();  // the pipeline's scratch, before the pictures
+    release_free_memory();  // the colour fit's scratch, before the pictures
     std::string text;
     if (st && beside) st = write_mesh_and_colours(prefix, path, r, cfg, scored ? &scores : nullptr, options.threads, text);
     else if (st) st = write_outputs(prefix, path, img, r, cfg, scored ? &scores : nullptr);
