@@ -8,6 +8,7 @@
 #include "support/coverage_image.hpp"
 #include "support/polygon_meshes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -150,6 +151,73 @@ TEST_CASE("colors: faces inside one pixel do not make the system singular", "[co
     for (double v : fit.colors) CHECK(std::isfinite(v));
     CHECK(fit.colors[0] == Approx(fit.mean_colors[0]).margin(1e-3));
     CHECK(fit.re <= fit.re_mean + 1e-9);
+}
+
+// A fan of n triangles from a point inside pixel (cx, cy) to the image border: that pixel has
+// all n faces, the spokes' pixels two or three. Corners are fan points, so the faces tile.
+PolygonMesh border_fan(int w, int h, Vec2 centre, int n, SplitMix64& rng) {
+    std::vector<double> t;  // positions along the border, 0 .. 2(w + h), corners included
+    for (double c : {0.0, double(w), double(w + h), double(2 * w + h)}) t.push_back(c);
+    while (static_cast<int>(t.size()) < n) t.push_back(rng.uniform(0, 2.0 * (w + h)));
+    std::sort(t.begin(), t.end());
+    t.erase(std::unique(t.begin(), t.end()), t.end());
+    PolygonMesh m;
+    m.vertices.push_back(centre);
+    for (double s : t) {
+        if (s <= w) m.vertices.push_back({s, 0});
+        else if (s <= w + h) m.vertices.push_back({double(w), s - w});
+        else if (s <= 2 * w + h) m.vertices.push_back({w - (s - w - h), double(h)});
+        else m.vertices.push_back({0, h - (s - 2 * w - h)});
+    }
+    const std::uint32_t k = static_cast<std::uint32_t>(t.size());
+    for (std::uint32_t i = 0; i < k; ++i) m.faces.push_back({0, 1 + i, 1 + (i + 1) % k});
+    return m;
+}
+
+TEST_CASE("colors: the fit solves the normal equations where many faces share pixels", "[colors]") {
+    // The normal matrix is assembled from the coverage's pixel lists; here the gradient of the
+    // fitted objective is summed again from the coverage directly, pixel by pixel: it must
+    // vanish. A matrix entry added to the wrong pair of faces leaves it far from zero.
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        SplitMix64 rng(seed * 7919);
+        const int w = 6 + static_cast<int>(seed % 7), h = 5 + static_cast<int>(seed % 5);
+        const Vec2 centre{rng.uniform(1, w - 1), rng.uniform(1, h - 1)};
+        const int n = 4 + static_cast<int>(rng.below(90));
+        const PolygonMesh m = border_fan(w, h, centre, n, rng);
+        Coverage c;
+        const Status cst = compute_coverage(m, w, h, {}, c);
+        INFO("seed " << seed << ": " << cst.message);
+        REQUIRE(cst.ok());
+        std::vector<std::uint8_t> img(static_cast<std::size_t>(w) * h);
+        for (auto& v : img) v = static_cast<std::uint8_t>(rng.below(256));
+        FitOptions opt;
+        opt.regularization = 1e-3;  // slivers inside one pixel: keep the system well conditioned
+        ColorFit fit;
+        REQUIRE(fit_colors(c, make_view_u8(img.data(), w, h, 1), opt, fit).ok());
+        REQUIRE(fit.converged);
+        // g = Aᵀ(A x − I) + λ diag(area)(x − mean), the gradient of RE + λ Σ area (x − mean)²
+        // over 2; the solver stops at ‖g‖ ≤ tol ‖(1 + λ) Aᵀ I‖.
+        std::vector<double> g(m.faces.size(), 0.0), atb(m.faces.size(), 0.0);
+        for (std::size_t p = 0; p < img.size(); ++p) {
+            const PixelCoverage pc = c.at(p);
+            double r = -double(img[p]);
+            for (std::uint32_t e = 0; e < pc.count; ++e) r += pc.areas[e] * fit.colors[pc.faces[e]];
+            for (std::uint32_t e = 0; e < pc.count; ++e) {
+                g[pc.faces[e]] += pc.areas[e] * r;
+                atb[pc.faces[e]] += pc.areas[e] * img[p];
+            }
+        }
+        double g2 = 0, b2 = 0;
+        for (std::size_t j = 0; j < g.size(); ++j) {
+            g[j] += opt.regularization * fit.face_areas[j] * (fit.colors[j] - fit.mean_colors[j]);
+            g2 += g[j] * g[j];
+            b2 += atb[j] * atb[j];
+        }
+        CHECK(std::sqrt(g2) <= 1e-8 * std::sqrt(b2));
+        std::size_t shared = 0;  // the pixel of the fan's centre lists every face
+        for (std::size_t p = 0; p < img.size(); ++p) shared = std::max<std::size_t>(shared, c.at(p).count);
+        CHECK(shared == m.faces.size());
+    }
 }
 
 TEST_CASE("colors: hostile input", "[colors]") {

@@ -120,51 +120,118 @@ struct NormalMatrix {
     }
 };
 
-// Off-diagonal entries: for each face, the mixed pixels it appears in (face-major incidence by a
-// counting sort), then each row accumulated through a dense position map.
-void assemble_off_diagonal(const Coverage& cov, NormalMatrix& m) {
-    const std::size_t s = cov.face_count;
-    const std::size_t nm = cov.mixed_pixel_count();
-    std::vector<std::uint32_t> start(s + 1, 0);
-    for (std::uint32_t f : cov.mixed_faces) ++start[f + 1];
-    for (std::size_t j = 0; j < s; ++j) start[j + 1] += start[j];
-    // Face j's mixed pixels. Face j's own area in one is found again in the pixel's short list,
-    // which is walked anyway: holding the entry index too would take 4 more bytes per entry.
-    std::vector<std::uint32_t> incidence(cov.mixed_faces.size());
-    {
-        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-        for (std::size_t mp = 0; mp < nm; ++mp)
-            for (std::uint32_t e = cov.mixed_offsets[mp]; e < cov.mixed_offsets[mp + 1]; ++e)
-                incidence[fill[cov.mixed_faces[e]]++] = static_cast<std::uint32_t>(mp);
+// The unordered pairs {j, k} (j < k) of faces that share a mixed pixel: an open-addressing set
+// of 64-bit keys j·2³² + k with linear probing, kept at most half full. A set of pairs rather
+// than a list per face: a face can share pixels with any number of others, and a lookup in a
+// list per face would then cost as much as the list.
+class FacePairSet {
+public:
+    void insert(std::uint32_t j, std::uint32_t k) {
+        if (2 * (size_ + 1) > slots_.size()) grow();
+        if (place(slots_, (std::uint64_t{j} << 32) | k)) ++size_;
+    }
+    std::size_t size() const { return size_; }
+    // Every pair once, in no particular order.
+    template <typename Visit>
+    void for_each(Visit visit) const {
+        for (std::uint64_t key : slots_)
+            if (key != kEmpty) visit(static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key));
     }
 
-    std::vector<std::uint32_t> pos(s, kNoIndex);
-    std::vector<std::pair<std::uint32_t, double>> row;
-    m.row_ptr.assign(1, 0);
-    for (std::size_t j = 0; j < s; ++j) {
-        row.clear();
-        for (std::uint32_t t = start[j]; t < start[j + 1]; ++t) {
-            const std::uint32_t mp = incidence[t];
-            double aj = 0;
-            for (std::uint32_t o = cov.mixed_offsets[mp]; o < cov.mixed_offsets[mp + 1]; ++o)
-                if (cov.mixed_faces[o] == j) aj = cov.mixed_areas[o];
-            for (std::uint32_t o = cov.mixed_offsets[mp]; o < cov.mixed_offsets[mp + 1]; ++o) {
-                const std::uint32_t k = cov.mixed_faces[o];
-                if (k == j) continue;
-                if (pos[k] == kNoIndex) {
-                    pos[k] = static_cast<std::uint32_t>(row.size());
-                    row.push_back({k, 0.0});
-                }
-                row[pos[k]].second += aj * cov.mixed_areas[o];
+private:
+    // No pair has this key: face indices are below 2³¹ (the coverage's kMixed bit).
+    static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+    // True if `key` was not there yet. slots.size() is a power of two with a free slot.
+    static bool place(std::vector<std::uint64_t>& slots, std::uint64_t key) {
+        const std::size_t mask = slots.size() - 1;
+        // Fibonacci hashing: the high bits of the product mix every bit of both faces.
+        std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 32) & mask;
+        for (; slots[i] != kEmpty; i = (i + 1) & mask)
+            if (slots[i] == key) return false;
+        slots[i] = key;
+        return true;
+    }
+    void grow() {
+        std::vector<std::uint64_t> bigger(std::max<std::size_t>(64, 2 * slots_.size()), kEmpty);
+        for (std::uint64_t key : slots_)
+            if (key != kEmpty) place(bigger, key);
+        slots_.swap(bigger);
+    }
+    std::vector<std::uint64_t> slots_;
+    std::size_t size_ = 0;
+};
+
+// The entries of mixed pixel mp: [first, last) of the coverage's lists, sorted by face.
+std::pair<std::uint32_t, std::uint32_t> entries_of(const Coverage& cov, std::size_t mp) {
+    return {cov.mixed_offsets[mp], cov.mixed_offsets[mp + 1]};
+}
+
+// The matrix's pattern: row j's columns are the faces other than j that share a mixed pixel
+// with it, sorted (CSR in m.row_ptr and m.col).
+void off_diagonal_pattern(const Coverage& cov, NormalMatrix& m) {
+    const std::size_t s = cov.face_count;
+    FacePairSet pairs;
+    // Along an edge between two faces the same pair comes pixel after pixel: the last one
+    // inserted is not looked up again.
+    std::uint32_t last_j = kNoIndex, last_k = kNoIndex;
+    for (std::size_t mp = 0; mp < cov.mixed_pixel_count(); ++mp) {
+        const auto e = entries_of(cov, mp);
+        for (std::uint32_t a = e.first; a < e.second; ++a)
+            for (std::uint32_t b = a + 1; b < e.second; ++b) {
+                const std::uint32_t j = cov.mixed_faces[a], k = cov.mixed_faces[b];
+                if (j == last_j && k == last_k) continue;
+                pairs.insert(j, k);
+                last_j = j;
+                last_k = k;
             }
-        }
-        for (const auto& kv : row) pos[kv.first] = kNoIndex;
-        std::sort(row.begin(), row.end());
-        for (const auto& kv : row) {
-            m.col.push_back(kv.first);
-            m.val.push_back(kv.second);
-        }
-        m.row_ptr.push_back(static_cast<std::uint32_t>(m.col.size()));
+    }
+    m.row_ptr.assign(s + 1, 0);
+    pairs.for_each([&](std::uint32_t j, std::uint32_t k) {
+        ++m.row_ptr[j + 1];
+        ++m.row_ptr[k + 1];
+    });
+    for (std::size_t j = 0; j < s; ++j) m.row_ptr[j + 1] += m.row_ptr[j];
+    m.col.resize(2 * pairs.size());
+    std::vector<std::uint32_t> fill(m.row_ptr.begin(), m.row_ptr.end() - 1);
+    pairs.for_each([&](std::uint32_t j, std::uint32_t k) {
+        m.col[fill[j]++] = k;
+        m.col[fill[k]++] = j;
+    });
+    for (std::size_t j = 0; j < s; ++j) std::sort(m.col.begin() + m.row_ptr[j], m.col.begin() + m.row_ptr[j + 1]);
+}
+
+// Off-diagonal entries (AᵀA)_jk = Σ_p a_pj a_pk over the mixed pixels p that j and k share,
+// added up pixel by pixel in the coverage's order into the pattern's slots. That is a pass over
+// the pixels the coverage holds anyway: a face-major walk would first need every face's list of
+// pixels, 4 bytes per entry of the coverage.
+void assemble_off_diagonal(const Coverage& cov, NormalMatrix& m) {
+    off_diagonal_pattern(cov, m);
+    m.val.assign(m.col.size(), 0.0);
+    // Row j's slot of column k (k is in the pattern).
+    auto slot = [&](std::uint32_t j, std::uint32_t k) {
+        const auto first = m.col.begin() + m.row_ptr[j];
+        const auto last = m.col.begin() + m.row_ptr[j + 1];
+        return static_cast<std::size_t>(std::lower_bound(first, last, k) - m.col.begin());
+    };
+    // The slots of the last pair, which the next pixel along their edge has again.
+    std::uint32_t last_j = kNoIndex, last_k = kNoIndex;
+    std::size_t jk = 0, kj = 0;
+    for (std::size_t mp = 0; mp < cov.mixed_pixel_count(); ++mp) {
+        const auto e = entries_of(cov, mp);
+        for (std::uint32_t a = e.first; a < e.second; ++a)
+            for (std::uint32_t b = a + 1; b < e.second; ++b) {
+                const std::uint32_t j = cov.mixed_faces[a], k = cov.mixed_faces[b];
+                if (j != last_j || k != last_k) {
+                    jk = slot(j, k);
+                    kj = slot(k, j);
+                    last_j = j;
+                    last_k = k;
+                }
+                // a_pj a_pk = a_pk a_pj exactly, so both halves of M stay symmetric bit for bit.
+                const double v = cov.mixed_areas[a] * cov.mixed_areas[b];
+                m.val[jk] += v;
+                m.val[kj] += v;
+            }
     }
 }
 
