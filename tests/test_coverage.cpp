@@ -253,6 +253,50 @@ TEST_CASE("coverage: deterministic", "[coverage]") {
     CHECK(a.pixel_face == b.pixel_face);
     CHECK(a.mixed_faces == b.mixed_faces);
     CHECK(a.mixed_areas == b.mixed_areas);
+    CHECK(a.mixed_list_ends == b.mixed_list_ends);
+}
+
+TEST_CASE("coverage: the mixed pixels' lists follow each other in pixel order, their ends marked", "[coverage]") {
+    // Pixel by pixel, each mixed pixel's list starts where the one before ended, and the lists
+    // use up every entry; lists of up to a hundred faces cross the 64-entry words of the ends.
+    std::size_t longest = 0;
+    for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+        SplitMix64 rng(seed);
+        const int w = 10 + static_cast<int>(rng.below(30)), h = 8 + static_cast<int>(rng.below(20));
+        PolygonMesh m;
+        if (seed % 3 == 0) {  // a fan of thin triangles around a point inside a pixel
+            const Vec2 c{rng.uniform(1, w - 1), rng.uniform(1, h - 1)};
+            m.vertices = {c, {0, 0}};
+            const int n = 20 + static_cast<int>(rng.below(100));
+            for (int i = 1; i < n; ++i) m.vertices.push_back({w * double(i) / n, 0});
+            for (Vec2 v : std::vector<Vec2>{{double(w), 0}, {double(w), double(h)}, {0, double(h)}}) m.vertices.push_back(v);
+            const std::uint32_t k = static_cast<std::uint32_t>(m.vertices.size() - 1);
+            for (std::uint32_t i = 1; i <= k; ++i) m.faces.push_back({0, i, i % k + 1});
+        } else {
+            m = ccm::testing::jittered_grid(w, h, 2 + static_cast<int>(seed % 9), 2 + static_cast<int>(seed % 7), 0.24,
+                                            seed, GridFaces::mixed);
+        }
+        Coverage c;
+        const Status st = compute_coverage(m, w, h, {}, c);
+        INFO("seed " << seed << ": " << st.message);
+        REQUIRE(st.ok());
+        std::size_t next = 0, mixed = 0;
+        for (std::size_t p = 0; p < c.pixel_count(); ++p) {
+            if ((c.pixel_face[p] & Coverage::kMixed) == 0) continue;
+            const PixelCoverage pc = c.at(p);
+            REQUIRE(pc.faces == c.mixed_faces.data() + next);
+            REQUIRE(pc.areas == c.mixed_areas.data() + next);
+            REQUIRE(pc.count >= 1);
+            for (std::uint32_t k = 1; k < pc.count; ++k) CHECK(pc.faces[k - 1] < pc.faces[k]);
+            next += pc.count;
+            longest = std::max<std::size_t>(longest, pc.count);
+            ++mixed;
+        }
+        CHECK(next == c.mixed_faces.size());
+        CHECK(mixed == c.mixed_pixel_count());
+        CHECK(c.mixed_list_ends.size() == (c.mixed_faces.size() + 63) / 64);
+    }
+    CHECK(longest > 64);
 }
 
 // A pixel inside one face's whole-pixel run that another face also reaches lists both, in face

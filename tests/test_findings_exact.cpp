@@ -130,8 +130,8 @@ TEST_CASE("findings: a 16x16 image at 35 degrees and Min Distance 1 px stays sma
     CHECK(r.refine_report.steiner_points <= 20 * graph_vertices + pixels);
     CHECK(r.polygons.faces.size() <= pixels);
     std::uint32_t most_faces_on_a_pixel = 0;
-    for (std::size_t m = 0; m < r.coverage.mixed_pixel_count(); ++m)
-        most_faces_on_a_pixel = std::max(most_faces_on_a_pixel, r.coverage.mixed_offsets[m + 1] - r.coverage.mixed_offsets[m]);
+    for (std::size_t p = 0; p < r.coverage.pixel_count(); ++p)
+        most_faces_on_a_pixel = std::max(most_faces_on_a_pixel, r.coverage.at(p).count);
     CHECK(most_faces_on_a_pixel <= 32);  // was 1,037 (11 now)
     CHECK(r.fit.converged);
     CHECK(r.fit.iterations < o.fit.max_iterations);

@@ -221,7 +221,7 @@ TEST_CASE("parallel: colours fitted after the run (fit_pipeline_colors) are run_
                 INFO(st.message);
                 REQUIRE(st.ok());
                 CHECK(r.coverage.pixel_face == whole.coverage.pixel_face);
-                CHECK(r.coverage.mixed_offsets == whole.coverage.mixed_offsets);
+                CHECK(r.coverage.mixed_list_ends == whole.coverage.mixed_list_ends);
                 CHECK(r.coverage.mixed_faces == whole.coverage.mixed_faces);
                 CHECK(same_bits(r.coverage.mixed_areas, whole.coverage.mixed_areas));
                 CHECK(same_bits(r.fit.colors, whole.fit.colors));

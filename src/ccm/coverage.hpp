@@ -12,8 +12,9 @@
 //
 // Storage is pixel-major, because every consumer (least squares, rendering, labels) loops over
 // pixels: one 32-bit word per pixel holds the face when a single face covers the whole pixel (the
-// usual case), or points into a small CSR table of (face, area) lists for the pixels on face
-// boundaries. Memory ≈ 4 bytes per pixel + 12 bytes per (boundary pixel, face) pair.
+// usual case), or points into the (face, area) lists of the pixels on face boundaries, which end
+// where a bit per entry says. Memory ≈ 4 bytes per pixel + 12⅛ bytes per (boundary pixel, face)
+// pair.
 //
 // SPDX-License-Identifier: MIT
 #pragma once
@@ -62,41 +63,72 @@ struct Coverage {
     std::int32_t height = 0;
     std::uint32_t face_count = 0;
 
-    /// Flag in `pixel_face`: the low 31 bits index `mixed_offsets` instead of naming a face.
+    /// Flag in `pixel_face`: the low 31 bits are the index of the pixel's first entry in
+    /// `mixed_faces` / `mixed_areas` instead of naming a face.
     static constexpr std::uint32_t kMixed = 0x80000000u;
     /// Value of `pixel_face` for a pixel no face covers (only without check_tiling).
     static constexpr std::uint32_t kUncovered = 0xFFFFFFFFu;
     static constexpr double kUnitArea = 1.0;
 
-    /// Per pixel (row-major, y * width + x): the face covering all of it, or kMixed | m for the
-    /// m-th pixel with several faces (or one face covering only part of it), or kUncovered.
+    /// Per pixel (row-major, y * width + x): the face covering all of it, or kMixed | e for a
+    /// pixel with several faces (or one face covering only part of it), whose list of entries
+    /// starts at entry e, or kUncovered.
     std::vector<std::uint32_t> pixel_face;
-    /// CSR over mixed pixels: the entries of mixed pixel m are [mixed_offsets[m], [m + 1]), sorted
-    /// by face index.
-    std::vector<std::uint32_t> mixed_offsets;
+    /// The mixed pixels' lists of (face, area) entries, one after the other in pixel order, each
+    /// sorted by face index.
     std::vector<std::uint32_t> mixed_faces;
     std::vector<double> mixed_areas;
+    /// Where the lists end: bit e % 64 of word e / 64 is set when entry e is the last of its
+    /// pixel's list. A bit per entry rather than an offset per mixed pixel (32 bits, about 16
+    /// per entry): the busiest meshes have more than a million entries.
+    std::vector<std::uint64_t> mixed_list_ends;
 
     std::size_t pixel_count() const {
         return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    }
+    /// One past the last entry of the list that starts at entry `first`. Pre: `first` starts a
+    /// list (the low 31 bits of a kMixed value of `pixel_face`).
+    std::size_t mixed_list_end(std::size_t first) const {
+        std::size_t e = first;
+        std::uint64_t bits = mixed_list_ends[e / 64] >> (e % 64);
+        while (bits == 0) {  // a list longer than what is left of the word
+            e = (e | 63) + 1;
+            bits = mixed_list_ends[e / 64];
+        }
+        return e + lowest_set_bit(bits) + 1;
     }
     /// The (face, area) list of pixel `p` = y * width + x. Pre: p < pixel_count().
     PixelCoverage at(std::size_t p) const {
         const std::uint32_t v = pixel_face[p];
         if (v == kUncovered) return {};
         if ((v & kMixed) == 0) return {&pixel_face[p], &kUnitArea, 1};
-        const std::uint32_t m = v & ~kMixed;
-        const std::uint32_t b = mixed_offsets[m];
-        return {mixed_faces.data() + b, mixed_areas.data() + b, mixed_offsets[m + 1] - b};
+        const std::size_t first = v & ~kMixed;
+        return {mixed_faces.data() + first, mixed_areas.data() + first,
+                static_cast<std::uint32_t>(mixed_list_end(first) - first)};
     }
-    /// Number of pixels with more than one face (or a partial face).
+    /// Number of pixels with more than one face (or a partial face): the lists' ends.
     std::size_t mixed_pixel_count() const {
-        return mixed_offsets.empty() ? 0 : mixed_offsets.size() - 1;
+        std::size_t n = 0;
+        for (std::uint64_t w : mixed_list_ends)
+            for (; w != 0; w &= w - 1) ++n;
+        return n;
     }
     /// Heap bytes held (for memory reports).
     std::size_t bytes() const {
-        return pixel_face.capacity() * 4 + mixed_offsets.capacity() * 4 +
-               mixed_faces.capacity() * 4 + mixed_areas.capacity() * 8;
+        return pixel_face.capacity() * 4 + mixed_faces.capacity() * 4 + mixed_areas.capacity() * 8 +
+               mixed_list_ends.capacity() * 8;
+    }
+
+private:
+    // The index of the lowest set bit of w != 0 (C++17 has no std::countr_zero).
+    static unsigned lowest_set_bit(std::uint64_t w) {
+#if defined(__GNUC__) || defined(__clang__)
+        return static_cast<unsigned>(__builtin_ctzll(w));
+#else
+        unsigned n = 0;
+        for (; (w & 1u) == 0; w >>= 1) ++n;
+        return n;
+#endif
     }
 };
 

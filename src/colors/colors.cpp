@@ -161,9 +161,15 @@ private:
     std::size_t size_ = 0;
 };
 
-// The entries of mixed pixel mp: [first, last) of the coverage's lists, sorted by face.
-std::pair<std::uint32_t, std::uint32_t> entries_of(const Coverage& cov, std::size_t mp) {
-    return {cov.mixed_offsets[mp], cov.mixed_offsets[mp + 1]};
+// visit(first, end) for the entries [first, end) of every mixed pixel, sorted by face, in the
+// coverage's order of the pixels.
+template <typename Visit>
+void for_each_mixed_list(const Coverage& cov, Visit visit) {
+    for (std::size_t first = 0; first < cov.mixed_faces.size();) {
+        const std::size_t end = cov.mixed_list_end(first);
+        visit(first, end);
+        first = end;
+    }
 }
 
 // The matrix's pattern: row j's columns are the faces other than j that share a mixed pixel
@@ -174,17 +180,16 @@ void off_diagonal_pattern(const Coverage& cov, NormalMatrix& m) {
     // Along an edge between two faces the same pair comes pixel after pixel: the last one
     // inserted is not looked up again.
     std::uint32_t last_j = kNoIndex, last_k = kNoIndex;
-    for (std::size_t mp = 0; mp < cov.mixed_pixel_count(); ++mp) {
-        const auto e = entries_of(cov, mp);
-        for (std::uint32_t a = e.first; a < e.second; ++a)
-            for (std::uint32_t b = a + 1; b < e.second; ++b) {
+    for_each_mixed_list(cov, [&](std::size_t first, std::size_t end) {
+        for (std::size_t a = first; a < end; ++a)
+            for (std::size_t b = a + 1; b < end; ++b) {
                 const std::uint32_t j = cov.mixed_faces[a], k = cov.mixed_faces[b];
                 if (j == last_j && k == last_k) continue;
                 pairs.insert(j, k);
                 last_j = j;
                 last_k = k;
             }
-    }
+    });
     m.row_ptr.assign(s + 1, 0);
     pairs.for_each([&](std::uint32_t j, std::uint32_t k) {
         ++m.row_ptr[j + 1];
@@ -216,10 +221,9 @@ void assemble_off_diagonal(const Coverage& cov, NormalMatrix& m) {
     // The slots of the last pair, which the next pixel along their edge has again.
     std::uint32_t last_j = kNoIndex, last_k = kNoIndex;
     std::size_t jk = 0, kj = 0;
-    for (std::size_t mp = 0; mp < cov.mixed_pixel_count(); ++mp) {
-        const auto e = entries_of(cov, mp);
-        for (std::uint32_t a = e.first; a < e.second; ++a)
-            for (std::uint32_t b = a + 1; b < e.second; ++b) {
+    for_each_mixed_list(cov, [&](std::size_t first, std::size_t end) {
+        for (std::size_t a = first; a < end; ++a)
+            for (std::size_t b = a + 1; b < end; ++b) {
                 const std::uint32_t j = cov.mixed_faces[a], k = cov.mixed_faces[b];
                 if (j != last_j || k != last_k) {
                     jk = slot(j, k);
@@ -232,7 +236,7 @@ void assemble_off_diagonal(const Coverage& cov, NormalMatrix& m) {
                 m.val[jk] += v;
                 m.val[kj] += v;
             }
-    }
+    });
 }
 
 double norm2(const std::vector<double>& v) {

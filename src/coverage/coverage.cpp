@@ -319,7 +319,8 @@ void sort_by_pixel(BandSweep& sweep) {
 
 // The (face, area) list of each mixed pixel of the band, in face order, appended to the
 // Coverage's lists with the tiling test (their areas sum to 1); the pixel's entry in `owner`,
-// until now kUncovered or the face whose run covers it whole, becomes kMixed | m. A whole face
+// until now kUncovered or the face whose run covers it whole, becomes kMixed | (the list's first
+// entry), and the list's last entry is marked in mixed_list_ends. A whole face
 // there comes from a neighbour's rounding residue in the pixel; it joins the list with area 1.
 Status assemble_band(std::size_t band_first, std::int32_t width, const CoverageOptions& options,
                      BandSweep& sweep, std::vector<std::uint32_t>& owner, Coverage& cov) {
@@ -358,8 +359,10 @@ Status assemble_band(std::size_t band_first, std::int32_t width, const CoverageO
         }
         if (cov.mixed_faces.size() >= Coverage::kMixed)
             return Status::error(StatusCode::limit_exceeded, "coverage: too many boundary entries");
-        owner[p] = Coverage::kMixed | static_cast<std::uint32_t>(cov.mixed_offsets.size() - 1);
-        cov.mixed_offsets.push_back(static_cast<std::uint32_t>(cov.mixed_faces.size()));
+        owner[p] = Coverage::kMixed | static_cast<std::uint32_t>(list_first);
+        const std::size_t last = cov.mixed_faces.size() - 1;
+        if (last / 64 >= cov.mixed_list_ends.size()) cov.mixed_list_ends.resize(last / 64 + 1, 0);
+        cov.mixed_list_ends[last / 64] |= std::uint64_t{1} << (last % 64);
         i = end;
     }
     return Status::success();
@@ -402,10 +405,7 @@ Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_
     const std::size_t bound = std::min(boundary_bound(mesh, width, height, options), owner.size() * 4);
     cov.mixed_faces.reserve(bound);
     cov.mixed_areas.reserve(bound);
-    // A mixed pixel of a tiling has two entries or more (its areas sum to 1, each one below 1;
-    // rounding can make an exception, and then the offsets grow).
-    cov.mixed_offsets.reserve(std::min(bound / 2, owner.size()) + 1);
-    cov.mixed_offsets.push_back(0);
+    cov.mixed_list_ends.reserve(bound / 64 + 1);
     sweep.pixel_first.assign(static_cast<std::size_t>(kRowsPerBand) * width + 2, 0);
     for (std::int32_t y0 = 0; y0 < height; y0 += kRowsPerBand) {
         const std::int32_t y1 = std::min(height, y0 + kRowsPerBand);
