@@ -408,7 +408,9 @@ Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& 
                           static_cast<std::size_t>(region_pixels[q].x)] = label;
         }
     }
-    segments = std::move(validated.segments);
+    // Copied, not moved: grown by push_back, the list holds up to twice its size, and a run keeps
+    // the segments to its end (a busy 4 MP photo's 10,000: 0.36 MB of its peak).
+    segments.assign(validated.segments.begin(), validated.segments.end());
     if (validated.over_budget)
         return Status::error(StatusCode::budget_exhausted, "lsd: stopped at " + std::to_string(segments.size()) +
                                                                " segments (limits.max_segments)");

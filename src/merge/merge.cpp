@@ -351,6 +351,8 @@ void Merger::output(PolygonMesh& out, MergeReport& report) const {
     out = PolygonMesh{};
     const std::size_t nv = pos_.size();
     std::vector<std::uint32_t> renumber(nv, kNoIndex);
+    // Reserved at their number: grown by push_back they would hold up to twice it, to the run's end.
+    out.vertices.reserve(static_cast<std::size_t>(nv - std::count(degree_.begin(), degree_.end(), 0)));
     for (std::size_t v = 0; v < nv; ++v) {
         if (degree_[v] == 0) continue;
         renumber[v] = static_cast<std::uint32_t>(out.vertices.size());
