@@ -44,11 +44,11 @@ constexpr std::uintptr_t kHugePage = std::uintptr_t{1} << 21;  // x86-64 and aar
 // stretch of them with a single huge page on its first touch. Advice only: when the kernel has
 // huge pages off or none free, the pages are ordinary ones, as without this call; the advice
 // stays on the pages when malloc hands them out again, which only asks the same for them.
-void advise_huge_pages(void* p, std::size_t size) {
+void advise_huge_pages(void* p, std::size_t size, int advice = MADV_HUGEPAGE) {
     const std::uintptr_t page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
     const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(p) & ~(page - 1);
     const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + size + page - 1) & ~(page - 1);
-    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    madvise(reinterpret_cast<void*>(begin), end - begin, advice);
 }
 
 // Faults in the pages of [begin, end) that lie wholly inside it, in one call. Advice only: a
@@ -113,6 +113,12 @@ void* operator new(std::size_t size) {
 }
 
 void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+// A large block's huge-page advice is taken back when it is freed: in the heap, its pages are
+// handed out again in small pieces, and after malloc_trim has given them back, touching one of
+// them would fault in a whole 2 MiB page.
+void operator delete(void* p, std::size_t size) noexcept {
+    if (p != nullptr && size >= kHugePage) advise_huge_pages(p, size, MADV_NOHUGEPAGE);
+    std::free(p);
+}
 
 #endif
