@@ -55,6 +55,19 @@ struct PixelCoverage {
     std::uint32_t count = 0;
 };
 
+namespace detail {
+/// The index of the lowest set bit of w != 0 (C++17 has no std::countr_zero).
+inline unsigned lowest_set_bit(std::uint64_t w) {
+#if defined(__GNUC__) || defined(__clang__)
+    return static_cast<unsigned>(__builtin_ctzll(w));
+#else
+    unsigned n = 0;
+    for (; (w & 1u) == 0; w >>= 1) ++n;
+    return n;
+#endif
+}
+}  // namespace detail
+
 /// Sparse exact coverage of a width x height image by the faces of a mesh.
 /// Invariant after compute_coverage succeeded with check_tiling: for every pixel the areas sum to
 /// 1 within the tolerance, and every listed area is > 0.
@@ -95,7 +108,7 @@ struct Coverage {
             e = (e | 63) + 1;
             bits = mixed_list_ends[e / 64];
         }
-        return e + lowest_set_bit(bits) + 1;
+        return e + detail::lowest_set_bit(bits) + 1;
     }
     /// The (face, area) list of pixel `p` = y * width + x. Pre: p < pixel_count().
     PixelCoverage at(std::size_t p) const {
@@ -119,17 +132,6 @@ struct Coverage {
                mixed_list_ends.capacity() * 8;
     }
 
-private:
-    // The index of the lowest set bit of w != 0 (C++17 has no std::countr_zero).
-    static unsigned lowest_set_bit(std::uint64_t w) {
-#if defined(__GNUC__) || defined(__clang__)
-        return static_cast<unsigned>(__builtin_ctzll(w));
-#else
-        unsigned n = 0;
-        for (; (w & 1u) == 0; w >>= 1) ++n;
-        return n;
-#endif
-    }
 };
 
 /// Exact coverage of the image rectangle [0, width] x [0, height] (pixel (x, y) = [x, x+1] x

@@ -120,15 +120,37 @@ struct NormalMatrix {
     }
 };
 
+// The key of the pair of faces j < k: j·2³² + k.
+std::uint64_t pair_key(std::uint32_t j, std::uint32_t k) { return (std::uint64_t{j} << 32) | k; }
+
+// Fibonacci hashing: the high bits of the product mix every bit of both faces.
+std::uint64_t mix(std::uint64_t key) { return key * 0x9E3779B97F4A7C15ull; }
+
+// The pairs met last, in a direct-mapped table of 4096 (the high bits of mix(key) pick the
+// entry), each with what was looked up for it. The pixels along the edge between two faces come
+// a row or a few apart in the coverage's order, with the other pairs of those rows in between
+// (about a thousand on a busy 4 MP mesh), so most pairs are found here, in a table that stays in
+// the cache, rather than in the set or the matrix's rows.
+template <typename Found>
+struct RecentPairs {
+    static constexpr int kBits = 12;
+    struct Entry {
+        std::uint64_t key = ~std::uint64_t{0};  // no pair (see FacePairSet::kEmpty)
+        Found found{};
+    };
+    std::vector<Entry> entries = std::vector<Entry>(std::size_t{1} << kBits);
+    Entry& at(std::uint64_t key) { return entries[static_cast<std::size_t>(mix(key) >> (64 - kBits))]; }
+};
+
 // The unordered pairs {j, k} (j < k) of faces that share a mixed pixel: an open-addressing set
-// of 64-bit keys j·2³² + k with linear probing, kept at most half full. A set of pairs rather
+// of their pair_keys with linear probing, kept at most half full. A set of pairs rather
 // than a list per face: a face can share pixels with any number of others, and a lookup in a
 // list per face would then cost as much as the list.
 class FacePairSet {
 public:
-    void insert(std::uint32_t j, std::uint32_t k) {
+    void insert(std::uint64_t key) {
         if (2 * (size_ + 1) > slots_.size()) grow();
-        if (place(slots_, (std::uint64_t{j} << 32) | k)) ++size_;
+        if (place(slots_, key)) ++size_;
     }
     std::size_t size() const { return size_; }
     // Every pair once, in no particular order.
@@ -144,8 +166,7 @@ private:
     // True if `key` was not there yet. slots.size() is a power of two with a free slot.
     static bool place(std::vector<std::uint64_t>& slots, std::uint64_t key) {
         const std::size_t mask = slots.size() - 1;
-        // Fibonacci hashing: the high bits of the product mix every bit of both faces.
-        std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 32) & mask;
+        std::size_t i = static_cast<std::size_t>(mix(key) >> 32) & mask;
         for (; slots[i] != kEmpty; i = (i + 1) & mask)
             if (slots[i] == key) return false;
         slots[i] = key;
@@ -165,11 +186,13 @@ private:
 // coverage's order of the pixels.
 template <typename Visit>
 void for_each_mixed_list(const Coverage& cov, Visit visit) {
-    for (std::size_t first = 0; first < cov.mixed_faces.size();) {
-        const std::size_t end = cov.mixed_list_end(first);
-        visit(first, end);
-        first = end;
-    }
+    std::size_t first = 0;
+    for (std::size_t word = 0; word < cov.mixed_list_ends.size(); ++word)
+        for (std::uint64_t ends = cov.mixed_list_ends[word]; ends != 0; ends &= ends - 1) {
+            const std::size_t end = word * 64 + detail::lowest_set_bit(ends) + 1;
+            visit(first, end);
+            first = end;
+        }
 }
 
 // The matrix's pattern: row j's columns are the faces other than j that share a mixed pixel
@@ -177,17 +200,16 @@ void for_each_mixed_list(const Coverage& cov, Visit visit) {
 void off_diagonal_pattern(const Coverage& cov, NormalMatrix& m) {
     const std::size_t s = cov.face_count;
     FacePairSet pairs;
-    // Along an edge between two faces the same pair comes pixel after pixel: the last one
-    // inserted is not looked up again.
-    std::uint32_t last_j = kNoIndex, last_k = kNoIndex;
+    struct Inserted {};  // nothing to keep: a pair found among the recent ones is in the set
+    RecentPairs<Inserted> recent;
     for_each_mixed_list(cov, [&](std::size_t first, std::size_t end) {
         for (std::size_t a = first; a < end; ++a)
             for (std::size_t b = a + 1; b < end; ++b) {
-                const std::uint32_t j = cov.mixed_faces[a], k = cov.mixed_faces[b];
-                if (j == last_j && k == last_k) continue;
-                pairs.insert(j, k);
-                last_j = j;
-                last_k = k;
+                const std::uint64_t key = pair_key(cov.mixed_faces[a], cov.mixed_faces[b]);
+                auto& seen = recent.at(key);
+                if (seen.key == key) continue;
+                seen.key = key;
+                pairs.insert(key);
             }
     });
     m.row_ptr.assign(s + 1, 0);
@@ -218,23 +240,24 @@ void assemble_off_diagonal(const Coverage& cov, NormalMatrix& m) {
         const auto last = m.col.begin() + m.row_ptr[j + 1];
         return static_cast<std::size_t>(std::lower_bound(first, last, k) - m.col.begin());
     };
-    // The slots of the last pair, which the next pixel along their edge has again.
-    std::uint32_t last_j = kNoIndex, last_k = kNoIndex;
-    std::size_t jk = 0, kj = 0;
+    struct Slots {
+        std::size_t jk = 0, kj = 0;  // of (j, k) in row j and of (k, j) in row k
+    };
+    RecentPairs<Slots> recent;
     for_each_mixed_list(cov, [&](std::size_t first, std::size_t end) {
         for (std::size_t a = first; a < end; ++a)
             for (std::size_t b = a + 1; b < end; ++b) {
                 const std::uint32_t j = cov.mixed_faces[a], k = cov.mixed_faces[b];
-                if (j != last_j || k != last_k) {
-                    jk = slot(j, k);
-                    kj = slot(k, j);
-                    last_j = j;
-                    last_k = k;
+                const std::uint64_t key = pair_key(j, k);
+                auto& pair = recent.at(key);
+                if (pair.key != key) {
+                    pair.key = key;
+                    pair.found = {slot(j, k), slot(k, j)};
                 }
                 // a_pj a_pk = a_pk a_pj exactly, so both halves of M stay symmetric bit for bit.
                 const double v = cov.mixed_areas[a] * cov.mixed_areas[b];
-                m.val[jk] += v;
-                m.val[kj] += v;
+                m.val[pair.found.jk] += v;
+                m.val[pair.found.kj] += v;
             }
     });
 }
