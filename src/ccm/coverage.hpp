@@ -131,7 +131,6 @@ struct Coverage {
         return pixel_face.capacity() * 4 + mixed_faces.capacity() * 4 + mixed_areas.capacity() * 8 +
                mixed_list_ends.capacity() * 8;
     }
-
 };
 
 /// Exact coverage of the image rectangle [0, width] x [0, height] (pixel (x, y) = [x, x+1] x

@@ -396,8 +396,8 @@ Status write_mesh_and_colours(const std::string& prefix, const std::string& path
     const bool pictures = cfg.images && !r.fit.colors.empty();
     Status st = pictures ? write_reconstruction(prefix, r, cfg, threads) : Status::success();
     if (!st) return st;
-    // The coverage it released, back to the system before the texts: held free beside them, it
-    // made a second peak as high as the reconstruction's (a busy 4 MP photo: 48 MB).
+    // The coverage, released once the reconstruction is drawn from it, goes back to the system
+    // before the texts: held free beside them, it made a second peak as high as the first.
     if (pictures) release_free_memory();
     st = write_off(r.polygons, text);
     if (!st) return st;

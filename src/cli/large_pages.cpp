@@ -42,13 +42,23 @@ constexpr std::uintptr_t kHugePage = std::uintptr_t{1} << 21;  // x86-64 and aar
 
 // Asks for huge pages in the pages of [p, p + size). The kernel then backs every 2 MiB-aligned
 // stretch of them with a single huge page on its first touch. Advice only: when the kernel has
-// huge pages off or none free, the pages are ordinary ones, as without this call; the advice
-// stays on the pages when malloc hands them out again, which only asks the same for them.
-void advise_huge_pages(void* p, std::size_t size, int advice = MADV_HUGEPAGE) {
+// huge pages off or none free, the pages are ordinary ones, as without this call.
+void advise_huge_pages(void* p, std::size_t size) {
     const std::uintptr_t page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
     const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(p) & ~(page - 1);
     const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + size + page - 1) & ~(page - 1);
-    madvise(reinterpret_cast<void*>(begin), end - begin, advice);
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
+// Takes the advice back from the pages wholly inside [p, p + size), a block being freed: malloc
+// hands its room out again in small pieces, and once a trim has given those pages back, touching
+// one of them would fault in a whole 2 MiB page. (The pages it shares with its neighbours keep
+// theirs.)
+void forget_huge_pages(void* p, std::size_t size) {
+    const std::uintptr_t page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+    const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+    const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + size) & ~(page - 1);
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_NOHUGEPAGE);
 }
 
 // Faults in the pages of [begin, end) that lie wholly inside it, in one call. Advice only: a
@@ -113,11 +123,9 @@ void* operator new(std::size_t size) {
 }
 
 void operator delete(void* p) noexcept { std::free(p); }
-// A large block's huge-page advice is taken back when it is freed: in the heap, its pages are
-// handed out again in small pieces, and after malloc_trim has given them back, touching one of
-// them would fault in a whole 2 MiB page.
+// The standard library's containers free through this one, with the block's size.
 void operator delete(void* p, std::size_t size) noexcept {
-    if (p != nullptr && size >= kHugePage) advise_huge_pages(p, size, MADV_NOHUGEPAGE);
+    if (p != nullptr && size >= kHugePage) forget_huge_pages(p, size);
     std::free(p);
 }
 

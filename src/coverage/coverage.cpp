@@ -320,8 +320,8 @@ void sort_by_pixel(BandSweep& sweep) {
 // The (face, area) list of each mixed pixel of the band, in face order, appended to the
 // Coverage's lists with the tiling test (their areas sum to 1); the pixel's entry in `owner`,
 // until now kUncovered or the face whose run covers it whole, becomes kMixed | (the list's first
-// entry), and the list's last entry is marked in mixed_list_ends. A whole face
-// there comes from a neighbour's rounding residue in the pixel; it joins the list with area 1.
+// entry), and the list's last entry is marked in mixed_list_ends. A whole face there comes from
+// a neighbour's rounding residue in the pixel; it joins the list with area 1.
 Status assemble_band(std::size_t band_first, std::int32_t width, const CoverageOptions& options,
                      BandSweep& sweep, std::vector<std::uint32_t>& owner, Coverage& cov) {
     std::vector<BandCell>& cells = sweep.by_pixel;
