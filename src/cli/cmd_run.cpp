@@ -363,8 +363,8 @@ void release_free_memory() {
 }
 
 // PREFIX.png, the reconstruction: at the image's size drawn from r.coverage band by band as
-// its PNG is encoded, the picture never held whole (r.coverage is then released); at another
-// scale drawn from the mesh.
+// its PNG is encoded, the picture never held whole; at another scale drawn from the mesh.
+// r.coverage is released either way: nothing after this reads it.
 Status write_reconstruction(const std::string& prefix, PipelineResult& r, const RunConfig& cfg, int threads) {
     std::int32_t ow = 0, oh = 0;
     Status st = scaled_size(r.width, r.height, cfg.scale, cfg.pipeline.limits, ow, oh);
@@ -376,6 +376,7 @@ Status write_reconstruction(const std::string& prefix, PipelineResult& r, const 
         r.coverage = Coverage{};
         return st;
     }
+    r.coverage = Coverage{};  // before render_mesh computes its own at the output's size
     Image rec;
     RenderOptions ropt;
     ropt.threads = threads;
@@ -433,7 +434,7 @@ Status write_outputs(const std::string& prefix, const std::string& path, const I
     std::string text;
     Status st = write_mesh_and_colours(prefix, path, r, cfg, scores, cfg.pipeline.threads, text);
     if (!st || !cfg.images || r.fit.colors.empty()) return st;
-    release_free_memory();  // the reconstruction's buffers, before the overlay's
+    release_free_memory();  // the OFF's buffer, if the SVG outgrew it, before the overlay's
     return write_overlay(prefix, img, r.polygons, cfg, cfg.pipeline.threads);
 }
 
