@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <sys/wait.h>
 #include <string>
 #include <vector>
@@ -313,8 +314,14 @@ TEST_CASE("ccm run DIR: --jobs keeps outputs and CSV order; --shard partitions t
     for (int i = 0; i < 7; ++i) {
         ccm::Image a = gray_image(40 + 3 * i, 30 + i, 20 + 10 * i);
         fill_rect(a, 5 + i, 4, 25 + i, 20, 200 - 9 * i);
-        REQUIRE(ccm::write_image(a.view(), dir + "/img" + std::to_string(i) + ".png").ok());
+        REQUIRE(ccm::write_image(a.view(), dir + "/img" + std::to_string(i) + ".pgm").ok());
     }
+    // The files (PGMs, a byte a pixel) grow with their names, so workers that start the largest
+    // first take them in the reverse of the listing's order, which the report and the CSV must
+    // still follow.
+    for (int i = 1; i < 7; ++i)
+        REQUIRE(std::filesystem::file_size(dir + "/img" + std::to_string(i) + ".pgm") >
+                std::filesystem::file_size(dir + "/img" + std::to_string(i - 1) + ".pgm"));
     const auto run = [&](const std::string& out, const std::string& extra) {
         const std::string cmd = std::string("'") + CCM_EXE + "' run '" + dir + "' -o '" + dir + "/" + out +
                                 "' -Q --csv '" + dir + "/" + out + ".csv' " + extra;

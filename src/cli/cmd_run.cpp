@@ -140,6 +140,29 @@ struct RunConfig {
     std::string html_path;  ///< stage explorer page (single image)
     std::string peers_path;  ///< --peers: other methods' points for PREFIX-curve.svg
     bool both_objectives = false;  ///< --objective both: the curve of each (error mode's mesh written)
+    /// Per image, not an option: whether its run gives free heap memory back to the system
+    /// between its stages (release_free_memory; LargestImage decides).
+    bool release_memory = true;
+};
+
+// The largest image (in pixels) begun so far in this process, shared by the --jobs workers.
+// Only an image at least as large as every one before it gives free memory back between its
+// stages: that shapes the peak of the largest image, which is the process's. A smaller image
+// fits in what a larger one left free, so giving that back would only make it fault the same
+// pages in again. On 2 cores, the 13 photos in a directory took 1049 ms with every image giving
+// back, 972 ms so, at a peak of 42.7 and 45.3 thousand KiB (docs/threads.md#giving-memory-back).
+class LargestImage {
+public:
+    /// Notes an image of `pixels` that begins; true when none begun before it was larger.
+    bool begins(std::int64_t pixels) {
+        std::int64_t largest = largest_.load();
+        while (pixels > largest && !largest_.compare_exchange_weak(largest, pixels)) {
+        }
+        return pixels >= largest;
+    }
+
+private:
+    std::atomic<std::int64_t> largest_{0};
 };
 
 // "400" or "400,800,1600": the counts of --faces.
@@ -349,8 +372,10 @@ Status append_file(const std::string& path, const std::string& text) {
 // taking it again costs a page fault per 4 KiB (on this project's 2-core machine 5-13 % of a
 // small photo's whole `ccm run`, docs/threads.md#memory-and-page-faults). Not in sanitizer
 // builds: their allocator owns the memory there, and glibc's trim would set up and walk its own
-// unused arenas, two `--jobs` workers at once (a crash under ASan).
-void release_free_memory() {
+// unused arenas, two `--jobs` workers at once (a crash under ASan). Only for the images
+// cfg.release_memory names (LargestImage).
+void release_free_memory(const RunConfig& cfg) {
+    if (!cfg.release_memory) return;
 #if defined(__GLIBC__) && !defined(CCM_SANITIZED)
     constexpr std::size_t kWorthReleasing = std::size_t{8} << 20;
 #if __GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33)
@@ -399,7 +424,7 @@ Status write_mesh_and_colours(const std::string& prefix, const std::string& path
     if (!st) return st;
     // The coverage, released once the reconstruction is drawn from it, goes back to the system
     // before the texts: held free beside them, it made a second peak as high as the first.
-    if (pictures) release_free_memory();
+    if (pictures) release_free_memory(cfg);
     st = write_off(r.polygons, text);
     if (!st) return st;
     st = write_file(prefix + ".off", text);
@@ -434,7 +459,7 @@ Status write_outputs(const std::string& prefix, const std::string& path, const I
     std::string text;
     Status st = write_mesh_and_colours(prefix, path, r, cfg, scores, cfg.pipeline.threads, text);
     if (!st || !cfg.images || r.fit.colors.empty()) return st;
-    release_free_memory();  // the OFF's buffer, if the SVG outgrew it, before the overlay's
+    release_free_memory(cfg);  // the OFF's buffer, if the SVG outgrew it, before the overlay's
     return write_overlay(prefix, img, r.polygons, cfg, cfg.pipeline.threads);
 }
 
@@ -647,11 +672,14 @@ struct Outcome {
 };
 
 // Runs one image; never prints (the caller emits the outcome).
-Outcome run_image(const std::string& path, const std::string& prefix, const RunConfig& cfg) {
+Outcome run_image(const std::string& path, const std::string& prefix, const RunConfig& shared,
+                  LargestImage& largest) {
     Outcome o;
     const auto t0 = std::chrono::steady_clock::now();
     Image img;
-    Status st = load_image(path, img, cfg.pipeline.limits);
+    Status st = load_image(path, img, shared.pipeline.limits);
+    RunConfig cfg = shared;
+    cfg.release_memory = largest.begins(std::int64_t{img.width} * img.height);
     PipelineResult r;
     PipelineResult faithful;
     // Only the explorer page draws the triangulation; the files need its size alone. Released,
@@ -669,7 +697,7 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
     // overlay when it is drawn there. The same bits as in run_pipeline.
     options.fit_colors = false;
     if (st) st = run_pipeline(img.view(), options, r);
-    release_free_memory();
+    release_free_memory(cfg);
     OverlayBeside overlay;
     if (st && beside) {
         overlay.start(prefix, img, r.polygons, cfg);
@@ -685,7 +713,7 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
         st = stage_explorer_html(path, img, r, cfg.pipeline, json_summary(path, r, cfg, scored ? &scores : nullptr), page);
         if (st) st = write_file(cfg.html_path, page);
     }
-    release_free_memory();  // the colour fit's scratch, before the pictures
+    release_free_memory(cfg);  // the colour fit's scratch, before the pictures
     std::string text;
     if (st && beside) st = write_mesh_and_colours(prefix, path, r, cfg, scored ? &scores : nullptr, options.threads, text);
     else if (st) st = write_outputs(prefix, path, img, r, cfg, scored ? &scores : nullptr);
@@ -709,10 +737,10 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
 // run_image, where running out of memory fails this image only: its memory is released as the
 // run unwinds, and the other images of a directory still run. (Built without exceptions, a
 // failed allocation ends the program, as everywhere.)
-Outcome run_one(const std::string& path, const std::string& prefix, const RunConfig& cfg) {
+Outcome run_one(const std::string& path, const std::string& prefix, const RunConfig& cfg, LargestImage& largest) {
 #if defined(__cpp_exceptions)
     try {
-        return run_image(path, prefix, cfg);
+        return run_image(path, prefix, cfg, largest);
     } catch (const std::bad_alloc&) {
         const Status st = Status::error(StatusCode::limit_exceeded, "out of memory");
         Outcome o;
@@ -721,7 +749,7 @@ Outcome run_one(const std::string& path, const std::string& prefix, const RunCon
         return o;
     }
 #else
-    return run_image(path, prefix, cfg);
+    return run_image(path, prefix, cfg, largest);
 #endif
 }
 
@@ -740,12 +768,32 @@ bool emit(const Outcome& o, const RunConfig& cfg) {
     return o.ok;
 }
 
-// The images of a directory, `jobs` at a time: workers take the next index of the sorted list;
-// outcomes are emitted strictly in list order as soon as all earlier ones are, so the CSV rows
-// and the report read the same for every --jobs. Returns the number that failed.
+// The order in which `jobs` workers start the images: the largest file first (the longest
+// processing time first rule), ties in list order. In list order the directory's largest image
+// could start last and run alone on one core while the others' cores stand idle: on 2 cores,
+// the 13 photos with --jobs 2 took 750 ms so, 711 ms largest first (means of 7). A file's
+// size stands for its work (pixels, and for a JPEG also detail); a file that cannot be
+// measured counts as empty and fails as usual when its turn comes.
+std::vector<std::size_t> largest_first(const std::vector<std::string>& files) {
+    std::vector<std::uintmax_t> size(files.size(), 0);
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        std::error_code ec;
+        const std::uintmax_t bytes = std::filesystem::file_size(files[i], ec);
+        if (!ec) size[i] = bytes;
+    }
+    std::vector<std::size_t> order(files.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&size](std::size_t a, std::size_t b) { return size[a] > size[b]; });
+    return order;
+}
+
+// The images of a directory, `jobs` at a time: workers take the next image, largest first
+// (largest_first); outcomes are emitted strictly in list order as soon as all earlier ones are,
+// so the CSV rows and the report read the same for every --jobs. Returns the number that failed.
 int run_all(const std::vector<std::string>& files, const std::string& dir, const RunConfig& cfg, int jobs) {
     const auto prefix_of = [&](const std::string& f) { return (std::filesystem::path(dir) / stem_of(f)).string(); };
     const ProgressLine progress{!cfg.quiet && CCM_ISATTY(2) != 0};
+    LargestImage largest;
     int failed = 0;
     // Emits outcome k (in list order) below a cleared progress line, then shows the progress.
     const auto emit_in_order = [&](std::size_t k, const Outcome& o) {
@@ -754,7 +802,8 @@ int run_all(const std::vector<std::string>& files, const std::string& dir, const
         progress.show(k + 1, files.size(), files[k], o.seconds);
     };
     if (jobs <= 1 || files.size() <= 1) {
-        for (std::size_t k = 0; k < files.size(); ++k) emit_in_order(k, run_one(files[k], prefix_of(files[k]), cfg));
+        for (std::size_t k = 0; k < files.size(); ++k)
+            emit_in_order(k, run_one(files[k], prefix_of(files[k]), cfg, largest));
         progress.clear();
         return failed;
     }
@@ -763,9 +812,11 @@ int run_all(const std::vector<std::string>& files, const std::string& dir, const
     std::atomic<std::size_t> next{0};
     std::mutex mutex;
     std::size_t next_emit = 0;
+    const std::vector<std::size_t> order = largest_first(files);
     const auto work = [&] {
-        for (std::size_t i = next++; i < files.size(); i = next++) {
-            Outcome o = run_one(files[i], prefix_of(files[i]), cfg);
+        for (std::size_t k = next++; k < files.size(); k = next++) {
+            const std::size_t i = order[k];
+            Outcome o = run_one(files[i], prefix_of(files[i]), cfg, largest);
             std::lock_guard<std::mutex> lock(mutex);
             outcomes[i] = std::move(o);
             done[i] = 1;
@@ -1056,7 +1107,8 @@ int cmd_run(int argc, char** argv) {
     if (std::filesystem::is_directory(input, ec)) return run_directory(input, out, have_out, cfg);
     const std::string prefix = have_out ? out : stem_of(input);
     if (Status made = ensure_parent_directory(prefix); !made) return fail(kName, made);
-    return emit(run_one(input, prefix, cfg), cfg) ? kExitOk : kExitFailure;
+    LargestImage largest;
+    return emit(run_one(input, prefix, cfg, largest), cfg) ? kExitOk : kExitFailure;
 }
 
 }  // namespace ccm::cli
