@@ -25,6 +25,7 @@ option(CCM_INSTALL "Generate the install target" ${CCM_TOP_LEVEL})
 option(CCM_WERROR "Treat warnings as errors in ccm's own targets" ${CCM_TOP_LEVEL})
 option(CCM_NO_EXCEPTIONS "Build everything with -fno-exceptions -fno-rtti" OFF)
 option(CCM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CCM_STATIC_CLI "Link the ccm command as a static PIE where the toolchain can" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -69,6 +70,25 @@ if(CCM_BUILD_CLI)
   target_link_libraries(ccm_cli PRIVATE ccm)
   # `ccm run DIR --jobs N` runs images on std::thread workers (Threads::Threads comes with ccm).
   target_compile_options(ccm_cli PRIVATE ${CCM_WARNINGS})
+  # A static PIE starts without the dynamic loader: no shared libraries to map, no symbols to
+  # look up and relocate. That was about half of a dynamically linked `ccm --version` (2.8 ms;
+  # static 1.4 ms), a twentieth of a small photo's whole `ccm run` and a seventh of its
+  # `ccm lsd` (docs/threads.md#process-start). The code is the same, and so are the outputs.
+  # Only where a threaded test program links and runs so (glibc has carried threads in libc
+  # since 2.34; older static builds needed extra care), never with the sanitizers, whose
+  # runtimes are shared libraries, nor when cross-compiling without an emulator.
+  if(CCM_STATIC_CLI AND NOT CCM_SANITIZE AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    include(CheckCXXSourceRuns)
+    set(CMAKE_REQUIRED_LINK_OPTIONS -static-pie -pthread)
+    check_cxx_source_runs([[
+      #include <thread>
+      int main() { int v = 0; std::thread t([&v] { v = 1; }); t.join(); return v == 1 ? 0 : 1; }
+    ]] CCM_CAN_LINK_STATIC_PIE)
+    unset(CMAKE_REQUIRED_LINK_OPTIONS)
+    if(CCM_CAN_LINK_STATIC_PIE)
+      target_link_options(ccm_cli PRIVATE -static-pie)
+    endif()
+  endif()
 endif()
 
 if(CCM_BUILD_TESTS)
