@@ -22,7 +22,7 @@ TEST_CASE("colors: piecewise-constant image on a pixel-aligned mesh has RE = 0",
     Coverage c;
     REQUIRE(compute_coverage(m, 30, 20, {}, c).ok());
     std::vector<std::uint8_t> img(600);
-    for (std::size_t p = 0; p < img.size(); ++p) img[p] = static_cast<std::uint8_t>(11 * c.pixel_face[p] + 3);
+    for (std::size_t p = 0; p < img.size(); ++p) img[p] = static_cast<std::uint8_t>(11 * c.at(p).faces[0] + 3);  // every pixel whole
     ColorFit fit;
     REQUIRE(fit_colors(c, make_view_u8(img.data(), 30, 20, 1), {}, fit).ok());
     CHECK(fit.re == 0.0);

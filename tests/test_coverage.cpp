@@ -20,6 +20,12 @@ using ccm::testing::SplitMix64;
 
 namespace {
 
+// The face covering pixel p whole, or Coverage::kMixed when the pixel has a list.
+std::uint32_t whole_face(const Coverage& c, std::size_t p) {
+    const PixelCoverage pc = c.at(p);
+    return pc.count == 1 && pc.areas == &Coverage::kUnitArea ? pc.faces[0] : Coverage::kMixed;
+}
+
 double area_of(const Coverage& c, std::size_t p, std::uint32_t face) {
     const PixelCoverage pc = c.at(p);
     for (std::uint32_t k = 0; k < pc.count; ++k)
@@ -64,7 +70,7 @@ TEST_CASE("coverage: known answers", "[coverage]") {
         PolygonMesh m{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 1, 2, 3}}, {}};
         Coverage c;
         REQUIRE(compute_coverage(m, 1, 1, {}, c).ok());
-        CHECK(c.pixel_face[0] == 0u);
+        CHECK(whole_face(c, 0) == 0u);
         CHECK(c.mixed_pixel_count() == 0);
     }
     SECTION("a pixel split by its diagonal") {
@@ -79,20 +85,20 @@ TEST_CASE("coverage: known answers", "[coverage]") {
         Coverage c;
         REQUIRE(compute_coverage(m, 12, 8, {}, c).ok());
         CHECK(c.mixed_pixel_count() == 0);
-        CHECK(c.pixel_face[0] == 0u);
-        CHECK(c.pixel_face[11] == 3u);
-        CHECK(c.pixel_face[4 * 12 + 3] == 5u);
-        CHECK(c.pixel_face[7 * 12 + 11] == 7u);
+        CHECK(whole_face(c, 0) == 0u);
+        CHECK(whole_face(c, 11) == 3u);
+        CHECK(whole_face(c, 4 * 12 + 3) == 5u);
+        CHECK(whole_face(c, 7 * 12 + 11) == 7u);
     }
     SECTION("a vertical cut at x = 1.25 in a 3x2 image") {
         PolygonMesh m{{{0, 0}, {1.25, 0}, {3, 0}, {3, 2}, {1.25, 2}, {0, 2}}, {{0, 1, 4, 5}, {1, 2, 3, 4}}, {}};
         Coverage c;
         REQUIRE(compute_coverage(m, 3, 2, {}, c).ok());
         for (int y = 0; y < 2; ++y) {
-            CHECK(c.pixel_face[y * 3 + 0] == 0u);
+            CHECK(whole_face(c, y * 3 + 0) == 0u);
             CHECK(area_of(c, y * 3 + 1, 0) == 0.25);
             CHECK(area_of(c, y * 3 + 1, 1) == 0.75);
-            CHECK(c.pixel_face[y * 3 + 2] == 1u);
+            CHECK(whole_face(c, y * 3 + 2) == 1u);
         }
     }
 }
@@ -250,15 +256,17 @@ TEST_CASE("coverage: deterministic", "[coverage]") {
     Coverage a, b;
     REQUIRE(compute_coverage(m, 50, 40, {}, a).ok());
     REQUIRE(compute_coverage(m, 50, 40, {}, b).ok());
-    CHECK(a.pixel_face == b.pixel_face);
+    CHECK(a.runs == b.runs);
+    CHECK(a.row_runs == b.row_runs);
     CHECK(a.mixed_faces == b.mixed_faces);
     CHECK(a.mixed_areas == b.mixed_areas);
     CHECK(a.mixed_list_ends == b.mixed_list_ends);
 }
 
-TEST_CASE("coverage: the mixed pixels' lists follow each other in pixel order, their ends marked", "[coverage]") {
-    // Pixel by pixel, each mixed pixel's list starts where the one before ended, and the lists
-    // use up every entry; lists of up to a hundred faces cross the 64-entry words of the ends.
+TEST_CASE("coverage: rows of runs; the mixed pixels' lists follow each other in pixel order, their ends marked", "[coverage]") {
+    // Each row's runs start at 0 and cover it; pixel by pixel, each mixed pixel's list starts
+    // where the one before ended, and the lists use up every entry; lists of up to a hundred
+    // faces cross the 64-entry words of the ends.
     std::size_t longest = 0;
     for (std::uint64_t seed = 1; seed <= 60; ++seed) {
         SplitMix64 rng(seed);
@@ -280,18 +288,54 @@ TEST_CASE("coverage: the mixed pixels' lists follow each other in pixel order, t
         const Status st = compute_coverage(m, w, h, {}, c);
         INFO("seed " << seed << ": " << st.message);
         REQUIRE(st.ok());
-        std::size_t next = 0, mixed = 0;
-        for (std::size_t p = 0; p < c.pixel_count(); ++p) {
-            if ((c.pixel_face[p] & Coverage::kMixed) == 0) continue;
-            const PixelCoverage pc = c.at(p);
-            REQUIRE(pc.faces == c.mixed_faces.data() + next);
-            REQUIRE(pc.areas == c.mixed_areas.data() + next);
-            REQUIRE(pc.count >= 1);
-            for (std::uint32_t k = 1; k < pc.count; ++k) CHECK(pc.faces[k - 1] < pc.faces[k]);
-            next += pc.count;
-            longest = std::max<std::size_t>(longest, pc.count);
-            ++mixed;
+        // The rows' runs: each row's first at x = 0, x increasing, no two neighbours alike.
+        REQUIRE(c.has_rows());
+        REQUIRE(c.row_runs[0] == 0);
+        for (int y = 0; y < h; ++y) {
+            REQUIRE(c.row_runs[y] < c.row_runs[y + 1]);
+            CHECK(c.runs[c.row_runs[y]].x == 0u);
+            for (std::size_t k = c.row_runs[y] + 1; k < c.row_runs[y + 1]; ++k) {
+                CHECK(c.runs[k].x > c.runs[k - 1].x);
+                CHECK(c.runs[k].x < static_cast<std::uint32_t>(w));
+                const bool listed = (c.runs[k].value & Coverage::kMixed) != 0,
+                           listed_before = (c.runs[k - 1].value & Coverage::kMixed) != 0;
+                CHECK(!(listed && listed_before));
+                CHECK(c.runs[k].value != c.runs[k - 1].value);
+            }
         }
+        // Pixel by pixel, as the rows' walk gives them: each whole run's face, and each listed
+        // pixel's list starting where the one before ended; at() finds the same.
+        std::size_t next = 0, mixed = 0, whole_pixels = 0;
+        for (int y = 0; y < h; ++y) {
+            std::uint32_t expect_x = 0;
+            const std::size_t row = static_cast<std::size_t>(y) * w;
+            c.for_each_run(
+                y,
+                [&](std::uint32_t x0, std::uint32_t x1, std::uint32_t face) {
+                    REQUIRE(x0 == expect_x);
+                    REQUIRE(x1 > x0);
+                    REQUIRE(face < m.faces.size());
+                    for (std::uint32_t x = x0; x < x1; ++x) REQUIRE(whole_face(c, row + x) == face);
+                    whole_pixels += x1 - x0;
+                    expect_x = x1;
+                },
+                [&](std::uint32_t x, const PixelCoverage& pc) {
+                    REQUIRE(x == expect_x);
+                    REQUIRE(pc.faces == c.mixed_faces.data() + next);
+                    REQUIRE(pc.areas == c.mixed_areas.data() + next);
+                    REQUIRE(pc.count >= 1);
+                    for (std::uint32_t k = 1; k < pc.count; ++k) CHECK(pc.faces[k - 1] < pc.faces[k]);
+                    const PixelCoverage found = c.at(row + x);
+                    REQUIRE(found.faces == pc.faces);
+                    REQUIRE(found.count == pc.count);
+                    next += pc.count;
+                    longest = std::max<std::size_t>(longest, pc.count);
+                    ++mixed;
+                    expect_x = x + 1;
+                });
+            REQUIRE(expect_x == static_cast<std::uint32_t>(w));
+        }
+        CHECK(whole_pixels + mixed == c.pixel_count());
         CHECK(next == c.mixed_faces.size());
         CHECK(mixed == c.mixed_pixel_count());
         CHECK(c.mixed_list_ends.size() == (c.mixed_faces.size() + 63) / 64);
@@ -348,7 +392,8 @@ TEST_CASE("coverage: hostile input is reported, never crashes", "[coverage]") {
         INFO(st.message);
         CHECK(st.code == code);
         CHECK(st.message.find(word) != std::string::npos);
-        CHECK(c.pixel_face.empty());
+        CHECK(!c.has_rows());
+        CHECK(c.runs.empty());
     };
     SECTION("gap") {
         PolygonMesh m = good;
@@ -391,7 +436,7 @@ TEST_CASE("coverage: hostile input is reported, never crashes", "[coverage]") {
         m.vertices[0].x = -1e-12;  // rounding residue: on the border
         m.vertices.back().y = 10 + 1e-12;
         REQUIRE(compute_coverage(m, 20, 10, {}, c).ok());
-        CHECK(c.pixel_face[0] == 0u);
+        CHECK(whole_face(c, 0) == 0u);
     }
     SECTION("bad index, too few vertices, wrong orientation, self-crossing") {
         PolygonMesh m = good;

@@ -220,7 +220,8 @@ TEST_CASE("parallel: colours fitted after the run (fit_pipeline_colors) are run_
                 const ccm::Status st = ccm::fit_pipeline_colors(image.view(), split, r);
                 INFO(st.message);
                 REQUIRE(st.ok());
-                CHECK(r.coverage.pixel_face == whole.coverage.pixel_face);
+                CHECK(r.coverage.runs == whole.coverage.runs);
+                CHECK(r.coverage.row_runs == whole.coverage.row_runs);
                 CHECK(r.coverage.mixed_list_ends == whole.coverage.mixed_list_ends);
                 CHECK(r.coverage.mixed_faces == whole.coverage.mixed_faces);
                 CHECK(same_bits(r.coverage.mixed_areas, whole.coverage.mixed_areas));
@@ -255,7 +256,7 @@ TEST_CASE("parallel: fit_pipeline_colors refuses an image that is not the run's 
         CHECK(st.code == ccm::StatusCode::invalid_argument);
         CHECK(st.message.find("not the one of the result") != std::string::npos);
         CHECK(r.fit.colors.empty());
-        CHECK(r.coverage.pixel_face.empty());
+        CHECK(!r.coverage.has_rows());
         CHECK(r.polygons.faces == mesh.faces);
     }
     // A fit that fails inside (a tiling tolerance below zero is refused by the coverage) leaves

@@ -68,7 +68,24 @@ inline unsigned lowest_set_bit(std::uint64_t w) {
 }
 }  // namespace detail
 
-/// Sparse exact coverage of a width x height image by the faces of a mesh.
+/// A run of pixels along a row of a Coverage: from pixel x of the row to the pixel before the
+/// next run's x (the row's last run: to the row's end).
+struct CoverageRun {
+    std::uint32_t x = 0;
+    /// A face that covers every pixel of the run whole; or Coverage::kMixed | e: every pixel of
+    /// the run has a list of entries (several faces, or one face covering only part of it), the
+    /// first pixel's starting at entry e and each next pixel's where the one before ends; or
+    /// Coverage::kUncovered.
+    std::uint32_t value = 0;
+};
+inline bool operator==(const CoverageRun& a, const CoverageRun& b) { return a.x == b.x && a.value == b.value; }
+inline bool operator!=(const CoverageRun& a, const CoverageRun& b) { return !(a == b); }
+
+/// Sparse exact coverage of a width x height image by the faces of a mesh, row by row: each row
+/// a sequence of runs (CoverageRun), each pixel of a run either covered whole by one face or
+/// given its own list of (face, area) entries. Runs rather than a word per pixel: inside the
+/// faces whole pixels repeat along a row, and a busy 4-megapixel mesh has about 500,000 runs,
+/// 8 bytes each, against 16 MB for a word per pixel (docs/coverage.md#layout).
 /// Invariant after compute_coverage succeeded with check_tiling: for every pixel the areas sum to
 /// 1 within the tolerance, and every listed area is > 0.
 struct Coverage {
@@ -76,31 +93,37 @@ struct Coverage {
     std::int32_t height = 0;
     std::uint32_t face_count = 0;
 
-    /// Flag in `pixel_face`: the low 31 bits are the index of the pixel's first entry in
-    /// `mixed_faces` / `mixed_areas` instead of naming a face.
+    /// Flag in CoverageRun::value: the low 31 bits are the index of an entry in `mixed_faces` /
+    /// `mixed_areas` instead of naming a face.
     static constexpr std::uint32_t kMixed = 0x80000000u;
-    /// Value of `pixel_face` for a pixel no face covers (only without check_tiling).
+    /// CoverageRun::value of pixels no face covers (only without check_tiling).
     static constexpr std::uint32_t kUncovered = 0xFFFFFFFFu;
     static constexpr double kUnitArea = 1.0;
 
-    /// Per pixel (row-major, y * width + x): the face covering all of it, or kMixed | e for a
-    /// pixel with several faces (or one face covering only part of it), whose list of entries
-    /// starts at entry e, or kUncovered.
-    std::vector<std::uint32_t> pixel_face;
-    /// The mixed pixels' lists of (face, area) entries, one after the other in pixel order, each
+    /// The runs of every row, row after row; within a row by x, the first at x = 0, no two
+    /// neighbours alike (two runs of listed pixels are one).
+    std::vector<CoverageRun> runs;
+    /// height + 1 entries: row y's runs are runs[row_runs[y] .. row_runs[y + 1]).
+    std::vector<std::size_t> row_runs;
+    /// The listed pixels' lists of (face, area) entries, one after the other in pixel order, each
     /// sorted by face index.
     std::vector<std::uint32_t> mixed_faces;
     std::vector<double> mixed_areas;
     /// Where the lists end: bit e % 64 of word e / 64 is set when entry e is the last of its
-    /// pixel's list. A bit per entry rather than an offset per mixed pixel (32 bits, about 16
+    /// pixel's list. A bit per entry rather than an offset per listed pixel (32 bits, about 16
     /// per entry): the busiest meshes have more than a million entries.
     std::vector<std::uint64_t> mixed_list_ends;
 
     std::size_t pixel_count() const {
         return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     }
+    /// Whether the rows are there: a coverage compute_coverage made (an empty Coverage{} has none).
+    bool has_rows() const {
+        return width > 0 && height > 0 && row_runs.size() == static_cast<std::size_t>(height) + 1 &&
+               row_runs.back() == runs.size();
+    }
     /// One past the last entry of the list that starts at entry `first`. Pre: `first` starts a
-    /// list (the low 31 bits of a kMixed value of `pixel_face`).
+    /// list.
     std::size_t mixed_list_end(std::size_t first) const {
         std::size_t e = first;
         std::uint64_t bits = mixed_list_ends[e / 64] >> (e % 64);
@@ -110,16 +133,64 @@ struct Coverage {
         }
         return e + detail::lowest_set_bit(bits) + 1;
     }
-    /// The (face, area) list of pixel `p` = y * width + x. Pre: p < pixel_count().
-    PixelCoverage at(std::size_t p) const {
-        const std::uint32_t v = pixel_face[p];
-        if (v == kUncovered) return {};
-        if ((v & kMixed) == 0) return {&pixel_face[p], &kUnitArea, 1};
-        const std::size_t first = v & ~kMixed;
-        return {mixed_faces.data() + first, mixed_areas.data() + first,
-                static_cast<std::uint32_t>(mixed_list_end(first) - first)};
+    /// Row y (Pre: 0 <= y < height, has_rows()) from left to right: whole(x0, x1, face) for each
+    /// run of pixels [x0, x1) that `face` covers whole, and listed(x, pc) for each other pixel,
+    /// with its (face, area) list (count 0 for an uncovered pixel). The lists come in the
+    /// entries' order.
+    template <typename Whole, typename Listed>
+    void for_each_run(std::int32_t y, Whole&& whole, Listed&& listed) const {
+        const std::size_t last = row_runs[static_cast<std::size_t>(y) + 1];
+        for (std::size_t k = row_runs[static_cast<std::size_t>(y)]; k < last; ++k) {
+            const CoverageRun& r = runs[k];
+            const std::uint32_t x1 = k + 1 < last ? runs[k + 1].x : static_cast<std::uint32_t>(width);
+            if ((r.value & kMixed) == 0) {
+                whole(r.x, x1, r.value);
+            } else if (r.value == kUncovered) {
+                for (std::uint32_t x = r.x; x < x1; ++x) listed(x, PixelCoverage{});
+            } else {
+                std::size_t e = r.value & ~kMixed;
+                for (std::uint32_t x = r.x; x < x1; ++x) {
+                    const std::size_t end = mixed_list_end(e);
+                    listed(x, PixelCoverage{mixed_faces.data() + e, mixed_areas.data() + e,
+                                            static_cast<std::uint32_t>(end - e)});
+                    e = end;
+                }
+            }
+        }
     }
-    /// Number of pixels with more than one face (or a partial face): the lists' ends.
+    /// visit(x, pc) for every pixel of row y from left to right (Pre as for_each_run), a whole
+    /// pixel as a list of its face with area 1, as at() gives it.
+    template <typename Visit>
+    void for_each_pixel(std::int32_t y, Visit&& visit) const {
+        for_each_run(
+            y,
+            [&](std::uint32_t x0, std::uint32_t x1, const std::uint32_t& face) {
+                for (std::uint32_t x = x0; x < x1; ++x) visit(x, PixelCoverage{&face, &kUnitArea, 1});
+            },
+            visit);
+    }
+    /// The (face, area) list of pixel `p` = y * width + x, found by a binary search among row
+    /// y's runs (the walks above are the way through many pixels). Pre: p < pixel_count(),
+    /// has_rows().
+    PixelCoverage at(std::size_t p) const {
+        const std::size_t w = static_cast<std::size_t>(width);
+        const std::size_t y = p / w;
+        const std::uint32_t x = static_cast<std::uint32_t>(p % w);
+        const CoverageRun* first = runs.data() + row_runs[y];
+        const CoverageRun* last = runs.data() + row_runs[y + 1];
+        const CoverageRun* r = first;  // the last run starting at or before x (the first starts at 0)
+        for (std::size_t n = static_cast<std::size_t>(last - first); n > 1;) {
+            const std::size_t half = n / 2;
+            if (r[half].x <= x) r += half, n -= half;
+            else n = half;
+        }
+        if (r->value == kUncovered) return {};
+        if ((r->value & kMixed) == 0) return {&r->value, &kUnitArea, 1};
+        std::size_t e = r->value & ~kMixed;
+        for (std::uint32_t before = r->x; before < x; ++before) e = mixed_list_end(e);
+        return {mixed_faces.data() + e, mixed_areas.data() + e, static_cast<std::uint32_t>(mixed_list_end(e) - e)};
+    }
+    /// Number of pixels with a list (several faces, or a partial face): the lists' ends.
     std::size_t mixed_pixel_count() const {
         std::size_t n = 0;
         for (std::uint64_t w : mixed_list_ends)
@@ -128,8 +199,8 @@ struct Coverage {
     }
     /// Heap bytes held (for memory reports).
     std::size_t bytes() const {
-        return pixel_face.capacity() * 4 + mixed_faces.capacity() * 4 + mixed_areas.capacity() * 8 +
-               mixed_list_ends.capacity() * 8;
+        return runs.capacity() * sizeof(CoverageRun) + row_runs.capacity() * sizeof(std::size_t) +
+               mixed_faces.capacity() * 4 + mixed_areas.capacity() * 8 + mixed_list_ends.capacity() * 8;
     }
 };
 

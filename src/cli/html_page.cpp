@@ -97,8 +97,8 @@ std::vector<double> face_rms_errors(const ImageView& photo, const PipelineResult
     const double unit = photo.type == SampleType::u16 ? 1.0 / 257.0 : 1.0;
     const std::int32_t channels = fit.channels;
     for (std::int32_t y = 0; y < photo.height; ++y) {
-        for (std::int32_t x = 0; x < photo.width; ++x) {
-            const PixelCoverage pc = cov.at(static_cast<std::size_t>(y) * photo.width + x);
+        cov.for_each_pixel(y, [&](std::uint32_t ux, const PixelCoverage& pc) {
+            const std::int32_t x = static_cast<std::int32_t>(ux);
             double e2 = 0.0;
             for (std::int32_t c = 0; c < channels; ++c) {
                 double rec = 0.0;
@@ -113,7 +113,7 @@ std::vector<double> face_rms_errors(const ImageView& photo, const PipelineResult
                 sq[pc.faces[k]] += pc.areas[k] * e2;
                 area[pc.faces[k]] += pc.areas[k];
             }
-        }
+        });
     }
     for (std::size_t j = 0; j < sq.size(); ++j) sq[j] = area[j] > 0 ? std::sqrt(sq[j] / area[j]) : 0.0;
     return sq;

@@ -94,7 +94,7 @@ Status check_inputs(const Coverage& cov, const ImageView& image) {
     unbounded.max_dimension = 1 << 30;
     Status st = check_view(image, unbounded, "image");
     if (!st) return st;
-    if (cov.pixel_face.empty() || cov.face_count == 0) return bad("colors: the coverage is empty");
+    if (!cov.has_rows() || cov.face_count == 0) return bad("colors: the coverage is empty");
     if (image.width != cov.width || image.height != cov.height)
         return bad("colors: the image is " + std::to_string(image.width) + "x" +
                    std::to_string(image.height) + " but the coverage is " + std::to_string(cov.width) +
@@ -352,17 +352,15 @@ template <int N0, int N1>
 void row_errors(const Coverage& cov, const ChannelSet& set, std::size_t y, std::size_t f0,
                 std::size_t f1, const double* colors_a, const double* colors_b, double* row,
                 double* sums) {
-    const std::size_t w = static_cast<std::size_t>(cov.width);
     const std::size_t nk = static_cast<std::size_t>(set.total);
     set.load_row(static_cast<std::int32_t>(y), row);
-    const std::uint32_t* faces = cov.pixel_face.data() + y * w;
     double a0 = 0, b0 = 0, a1 = 0, b1 = 0;
-    for (std::size_t x = 0; x < w; ++x) {
-        const double* px = row + x * nk;
-        if ((faces[x] & Coverage::kMixed) == 0) {
-            // Most pixels lie inside one face: its colour is the reconstruction (the general
-            // loop below gives the same bits, 1.0 · c, only slower).
-            const std::size_t i = static_cast<std::size_t>(faces[x]) * nk;
+    // Most pixels lie inside one face, in runs: its colour is the reconstruction (the general
+    // loop below gives the same bits, 1.0 · c, only slower).
+    const auto whole = [&](std::uint32_t x0, std::uint32_t x1, std::uint32_t face) {
+        const std::size_t i = static_cast<std::size_t>(face) * nk;
+        for (std::size_t x = x0; x < x1; ++x) {
+            const double* px = row + x * nk;
             for (std::size_t c = f0; c < f0 + N0; ++c) {
                 const double da = px[c] - (colors_a ? colors_a[i + c] : 0.0);
                 const double db = px[c] - (colors_b ? colors_b[i + c] : 0.0);
@@ -375,9 +373,10 @@ void row_errors(const Coverage& cov, const ChannelSet& set, std::size_t y, std::
                 a1 += da * da;
                 b1 += db * db;
             }
-            continue;
         }
-        const PixelCoverage pc = cov.at(y * w + x);
+    };
+    const auto listed = [&](std::uint32_t x, const PixelCoverage& pc) {
+        const double* px = row + static_cast<std::size_t>(x) * nk;
         auto mixed = [&](std::size_t c, double& sa, double& sb) {
             double va = 0, vb = 0;
             for (std::uint32_t k = 0; k < pc.count; ++k) {
@@ -391,7 +390,8 @@ void row_errors(const Coverage& cov, const ChannelSet& set, std::size_t y, std::
         };
         for (std::size_t c = f0; c < f0 + N0; ++c) mixed(c, a0, b0);
         for (std::size_t c = f1; c < f1 + N1; ++c) mixed(c, a1, b1);
-    }
+    };
+    cov.for_each_run(static_cast<std::int32_t>(y), whole, listed);
     sums[0] = a0;
     sums[1] = b0;
     sums[2] = a1;
@@ -478,49 +478,48 @@ void accumulate_n(const Coverage& cov, const ChannelSet& set, std::vector<double
     // The image sums in a local array (K > 0: registers) rather than through the reference.
     double local_sum[K > 0 ? K : 1] = {};
     double* sum = K > 0 ? local_sum : image_sum.data();
-    for (std::int32_t y = 0; y < cov.height; ++y) {
-        set.load_row(y, row.data());
-        const std::uint32_t* faces = cov.pixel_face.data() + static_cast<std::size_t>(y) * w;
-        for (std::size_t x = 0; x < w; ++x) {
+    // A run of whole pixels of face v: a = 1 (the same bits as the listed pixels' loop below).
+    // Its sums are kept in registers (K > 0) and stored once, the same additions in the same
+    // order (same bits) without a store-to-load dependency from pixel to pixel.
+    const auto whole = [&](std::uint32_t x0, std::uint32_t x1, std::uint32_t v) {
+        double* bv = &b[static_cast<std::size_t>(v) * nk];
+        if (K > 0) {
+            double d = diag[v], ar = area[v], bs[K > 0 ? K : 1];
+            for (std::size_t c = 0; c < nk; ++c) bs[c] = bv[c];
+            for (std::size_t x = x0; x < x1; ++x) {
+                const double* px = &row[x * nk];
+                for (std::size_t c = 0; c < nk; ++c) sum[c] += px[c];
+                d += 1.0;
+                ar += 1.0;
+                for (std::size_t c = 0; c < nk; ++c) bs[c] += px[c];
+            }
+            diag[v] = d;
+            area[v] = ar;
+            for (std::size_t c = 0; c < nk; ++c) bv[c] = bs[c];
+            return;
+        }
+        for (std::size_t x = x0; x < x1; ++x) {
             const double* px = &row[x * nk];
             for (std::size_t c = 0; c < nk; ++c) sum[c] += px[c];
-            const std::uint32_t v = faces[x];
-            if ((v & Coverage::kMixed) == 0) {  // a whole pixel of face v: a = 1 (same bits as below)
-                if (K > 0) {
-                    // Whole pixels of one face come in runs along a row: the run's sums are
-                    // kept in registers and stored once, the same additions in the same order
-                    // (same bits) without a store-to-load dependency from pixel to pixel.
-                    double* bv = &b[static_cast<std::size_t>(v) * nk];
-                    double d = diag[v], ar = area[v], bs[K > 0 ? K : 1];
-                    for (std::size_t c = 0; c < nk; ++c) bs[c] = bv[c];
-                    for (;;) {
-                        d += 1.0;
-                        ar += 1.0;
-                        for (std::size_t c = 0; c < nk; ++c) bs[c] += px[c];
-                        if (x + 1 == w || faces[x + 1] != v) break;
-                        ++x;
-                        px = &row[x * nk];
-                        for (std::size_t c = 0; c < nk; ++c) sum[c] += px[c];
-                    }
-                    diag[v] = d;
-                    area[v] = ar;
-                    for (std::size_t c = 0; c < nk; ++c) bv[c] = bs[c];
-                    continue;
-                }
-                diag[v] += 1.0;
-                area[v] += 1.0;
-                for (std::size_t c = 0; c < nk; ++c) b[static_cast<std::size_t>(v) * nk + c] += px[c];
-                continue;
-            }
-            const PixelCoverage pc = cov.at(static_cast<std::size_t>(y) * w + x);
-            for (std::uint32_t k = 0; k < pc.count; ++k) {
-                const std::uint32_t j = pc.faces[k];
-                const double a = pc.areas[k];
-                diag[j] += a * a;
-                area[j] += a;
-                for (std::size_t c = 0; c < nk; ++c) b[static_cast<std::size_t>(j) * nk + c] += a * px[c];
-            }
+            diag[v] += 1.0;
+            area[v] += 1.0;
+            for (std::size_t c = 0; c < nk; ++c) bv[c] += px[c];
         }
+    };
+    const auto listed = [&](std::uint32_t x, const PixelCoverage& pc) {
+        const double* px = &row[static_cast<std::size_t>(x) * nk];
+        for (std::size_t c = 0; c < nk; ++c) sum[c] += px[c];
+        for (std::uint32_t k = 0; k < pc.count; ++k) {
+            const std::uint32_t j = pc.faces[k];
+            const double a = pc.areas[k];
+            diag[j] += a * a;
+            area[j] += a;
+            for (std::size_t c = 0; c < nk; ++c) b[static_cast<std::size_t>(j) * nk + c] += a * px[c];
+        }
+    };
+    for (std::int32_t y = 0; y < cov.height; ++y) {
+        set.load_row(y, row.data());
+        cov.for_each_run(y, whole, listed);
     }
     if (K > 0)
         for (std::size_t c = 0; c < nk; ++c) image_sum[c] = local_sum[c];

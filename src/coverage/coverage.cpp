@@ -131,17 +131,18 @@ Status check_coverage_request(const PolygonMesh& mesh, std::int32_t width, std::
     return Status::success();
 }
 
-// Face j's whole pixels into `owner`: each run must have winding 1 and meet no other face.
-Status paint_runs(const std::vector<raster::Run>& runs, std::uint32_t j, std::int32_t width,
-                  std::int32_t height, std::vector<std::uint32_t>& owner) {
+// Face j's whole pixels into `owner`, the rows [y0, y1) of the band being swept: each run must
+// have winding 1 and meet no other face.
+Status paint_runs(const std::vector<raster::Run>& runs, std::uint32_t j, std::int32_t width, std::int32_t y0,
+                  std::int32_t y1, std::vector<std::uint32_t>& owner) {
     for (const raster::Run& r : runs) {
         if (r.winding != 1)
             return bad("face " + std::to_string(j) + " covers pixel " +
                        pixel_name(static_cast<std::size_t>(r.y) * width + r.x0, width) + " " +
                        std::to_string(r.winding) + " times: it is not a simple polygon");
-        if (r.y < 0 || r.y >= height || r.x0 < 0 || r.x1 > width)
-            return Status::error(StatusCode::internal_error, "coverage: run outside the image");
-        std::uint32_t* row = owner.data() + static_cast<std::size_t>(r.y) * width;
+        if (r.y < y0 || r.y >= y1 || r.x0 < 0 || r.x1 > width)
+            return Status::error(StatusCode::internal_error, "coverage: run outside the band");
+        std::uint32_t* row = owner.data() + static_cast<std::size_t>(r.y - y0) * width;
         for (std::int32_t x = r.x0; x < r.x1; ++x) {
             if (row[x] != Coverage::kUncovered)
                 return bad("faces do not tile the image: faces " + std::to_string(row[x]) + " and " +
@@ -267,8 +268,8 @@ void activate_faces(const PolygonMesh& mesh, std::int32_t y0, std::int32_t y1, s
     }
 }
 
-// Rows [y0, y1) of every active face: whole pixels into `owner`, boundary cells into
-// sweep.band; the faces the band finishes leave the active ones.
+// Rows [y0, y1) of every active face: whole pixels into `owner` (the band's rows), boundary
+// cells into sweep.band; the faces the band finishes leave the active ones.
 Status sweep_band(std::int32_t y0, std::int32_t y1, std::int32_t width, std::int32_t height,
                   const CoverageOptions& options, std::vector<std::uint32_t>& owner, BandSweep& sweep) {
     sweep.band.clear();
@@ -279,7 +280,7 @@ Status sweep_band(std::int32_t y0, std::int32_t y1, std::int32_t width, std::int
         sweep.cells.clear();
         sweep.runs.clear();
         while (!a.sweep.done() && a.sweep.row() < y1) a.sweep.next_row(sweep.pieces, sweep.cells, sweep.runs);
-        Status st = paint_runs(sweep.runs, a.face, width, height, owner);
+        Status st = paint_runs(sweep.runs, a.face, width, y0, y1, owner);
         if (st)
             st = collect_cells(sweep.cells, a.face, width, height, options.tiling_tolerance_px2, band_first,
                                sweep.band);
@@ -318,10 +319,10 @@ void sort_by_pixel(BandSweep& sweep) {
 }
 
 // The (face, area) list of each mixed pixel of the band, in face order, appended to the
-// Coverage's lists with the tiling test (their areas sum to 1); the pixel's entry in `owner`,
-// until now kUncovered or the face whose run covers it whole, becomes kMixed | (the list's first
-// entry), and the list's last entry is marked in mixed_list_ends. A whole face there comes from
-// a neighbour's rounding residue in the pixel; it joins the list with area 1.
+// Coverage's lists with the tiling test (their areas sum to 1); the pixel's entry in `owner`
+// (the band's rows), until now kUncovered or the face whose run covers it whole, becomes kMixed |
+// (the list's first entry), and the list's last entry is marked in mixed_list_ends. A whole face
+// there comes from a neighbour's rounding residue in the pixel; it joins the list with area 1.
 Status assemble_band(std::size_t band_first, std::int32_t width, const CoverageOptions& options,
                      BandSweep& sweep, std::vector<std::uint32_t>& owner, Coverage& cov) {
     std::vector<BandCell>& cells = sweep.by_pixel;
@@ -332,7 +333,7 @@ Status assemble_band(std::size_t band_first, std::int32_t width, const CoverageO
         for (std::size_t k = i + 1; k < end; ++k)
             for (std::size_t m = k; m > i && cells[m].face < cells[m - 1].face; --m) std::swap(cells[m], cells[m - 1]);
         const std::size_t p = band_first + cells[i].offset;
-        const std::uint32_t whole = owner[p];
+        const std::uint32_t whole = owner[cells[i].offset];
         const std::size_t list_first = cov.mixed_faces.size();
         double sum = 0;
         auto add = [&cov, &sum](std::uint32_t face, double area) {
@@ -359,7 +360,7 @@ Status assemble_band(std::size_t band_first, std::int32_t width, const CoverageO
         }
         if (cov.mixed_faces.size() >= Coverage::kMixed)
             return Status::error(StatusCode::limit_exceeded, "coverage: too many boundary entries");
-        owner[p] = Coverage::kMixed | static_cast<std::uint32_t>(list_first);
+        owner[cells[i].offset] = Coverage::kMixed | static_cast<std::uint32_t>(list_first);
         const std::size_t last = cov.mixed_faces.size() - 1;
         if (last / 64 >= cov.mixed_list_ends.size()) cov.mixed_list_ends.resize(last / 64 + 1, 0);
         cov.mixed_list_ends[last / 64] |= std::uint64_t{1} << (last % 64);
@@ -368,13 +369,30 @@ Status assemble_band(std::size_t band_first, std::int32_t width, const CoverageO
     return Status::success();
 }
 
-// With check_tiling: no pixel of rows [y0, y1) is left without a face.
+// With check_tiling: no pixel of the band's rows [y0, y1) (in `owner`) is left without a face.
 Status check_no_gap(const std::vector<std::uint32_t>& owner, std::int32_t y0, std::int32_t y1, std::int32_t width) {
-    for (std::size_t p = static_cast<std::size_t>(y0) * width; p < static_cast<std::size_t>(y1) * width; ++p)
-        if (owner[p] == Coverage::kUncovered)
-            return bad("faces do not tile the image: gap at pixel " + pixel_name(p, width) +
-                       ", no face covers it");
+    const std::size_t n = static_cast<std::size_t>(y1 - y0) * width;
+    for (std::size_t i = 0; i < n; ++i)
+        if (owner[i] == Coverage::kUncovered)
+            return bad("faces do not tile the image: gap at pixel " +
+                       pixel_name(static_cast<std::size_t>(y0) * width + i, width) + ", no face covers it");
     return Status::success();
+}
+
+// The band's rows [y0, y1) of `owner` as runs, appended to the coverage's: a run ends where the
+// value changes, except between two listed pixels, whose lists follow each other.
+void append_runs(const std::vector<std::uint32_t>& owner, std::int32_t y0, std::int32_t y1, std::int32_t width,
+                 Coverage& cov) {
+    const auto listed = [](std::uint32_t v) { return (v & Coverage::kMixed) != 0 && v != Coverage::kUncovered; };
+    for (std::int32_t y = y0; y < y1; ++y) {
+        const std::uint32_t* row = owner.data() + static_cast<std::size_t>(y - y0) * width;
+        cov.runs.push_back({0, row[0]});
+        for (std::int32_t x = 1; x < width; ++x) {
+            const std::uint32_t v = row[x], before = row[x - 1];
+            if (v != before && !(listed(v) && listed(before))) cov.runs.push_back({static_cast<std::uint32_t>(x), v});
+        }
+        cov.row_runs.push_back(cov.runs.size());
+    }
 }
 
 }  // namespace
@@ -388,27 +406,39 @@ Status check_no_gap(const std::vector<std::uint32_t>& owner, std::int32_t y0, st
 Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_t height,
                         const CoverageOptions& options, Coverage& out) {
     // Keep out's buffers: a caller that reuses its Coverage (video, benchmarks, renders at
-    // several scales) then pays no allocation and no page faults for the per-pixel array.
-    std::vector<std::uint32_t> owner = std::move(out.pixel_face);
+    // several scales) then pays no allocation and no page faults for them.
+    Coverage cov;
+    cov.runs = std::move(out.runs);
+    cov.row_runs = std::move(out.row_runs);
+    cov.runs.clear();
+    cov.row_runs.clear();
     out = Coverage{};
     Status st = check_coverage_request(mesh, width, height, options);
     if (!st) return st;
     BandSweep sweep;
     st = check_faces(mesh, width, height, options, sweep);
     if (!st) return st;
-    owner.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
-                 Coverage::kUncovered);
-    Coverage cov;
     cov.width = width;
     cov.height = height;
     cov.face_count = static_cast<std::uint32_t>(mesh.faces.size());
-    const std::size_t bound = std::min(boundary_bound(mesh, width, height, options), owner.size() * 4);
+    const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    const std::size_t bound = std::min(boundary_bound(mesh, width, height, options), pixels * 4);
     cov.mixed_faces.reserve(bound);
     cov.mixed_areas.reserve(bound);
     cov.mixed_list_ends.reserve(bound / 64 + 1);
+    // A row's runs alternate between whole pixels and stretches of listed ones, so there are
+    // about twice as many as stretches; measured on busy meshes, 0.40-0.44 runs per boundary
+    // cell of the bound. Half the bound is room for those; more grows the vector as usual.
+    cov.runs.reserve(std::min(pixels, static_cast<std::size_t>(height) + bound / 2));
+    cov.row_runs.reserve(static_cast<std::size_t>(height) + 1);
+    cov.row_runs.push_back(0);
+    // The band's rows, a word per pixel: the face covering it whole, kMixed | its list's first
+    // entry, or kUncovered. Turned into runs once the band is assembled.
+    std::vector<std::uint32_t> owner(static_cast<std::size_t>(kRowsPerBand) * width);
     sweep.pixel_first.assign(static_cast<std::size_t>(kRowsPerBand) * width + 2, 0);
     for (std::int32_t y0 = 0; y0 < height; y0 += kRowsPerBand) {
         const std::int32_t y1 = std::min(height, y0 + kRowsPerBand);
+        std::fill(owner.begin(), owner.end(), Coverage::kUncovered);
         activate_faces(mesh, y0, y1, width, height, options, sweep);
         st = sweep_band(y0, y1, width, height, options, owner, sweep);
         if (!st) return st;
@@ -416,37 +446,41 @@ Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_
         st = assemble_band(static_cast<std::size_t>(y0) * width, width, options, sweep, owner, cov);
         if (st && options.check_tiling) st = check_no_gap(owner, y0, y1, width);
         if (!st) return st;
+        append_runs(owner, y0, y1, width, cov);
     }
     if (!sweep.active.empty())
         return Status::error(StatusCode::internal_error, "coverage: a face reaches below the image");
-    cov.pixel_face = std::move(owner);
     out = std::move(cov);
     return Status::success();
 }
 
 Status face_major(const Coverage& coverage, FaceCoverage& out) {
     out = FaceCoverage{};
-    if (coverage.face_count == 0 || coverage.pixel_face.size() != coverage.pixel_count() ||
-        coverage.pixel_face.empty())
+    if (coverage.face_count == 0 || !coverage.has_rows())
         return bad("face_major: the coverage is empty or inconsistent");
-    const std::size_t n = coverage.pixel_count();
+    const std::size_t w = static_cast<std::size_t>(coverage.width);
+    // visit(p, pc) for every pixel p in increasing order.
+    const auto each_pixel = [&](auto&& visit) {
+        for (std::int32_t y = 0; y < coverage.height; ++y) {
+            const std::size_t row = static_cast<std::size_t>(y) * w;
+            coverage.for_each_pixel(y, [&](std::uint32_t x, const PixelCoverage& pc) { visit(row + x, pc); });
+        }
+    };
     out.offsets.assign(static_cast<std::size_t>(coverage.face_count) + 1, 0);
-    for (std::size_t p = 0; p < n; ++p) {
-        const PixelCoverage pc = coverage.at(p);
+    each_pixel([&](std::size_t, const PixelCoverage& pc) {
         for (std::uint32_t k = 0; k < pc.count; ++k) ++out.offsets[pc.faces[k] + 1];
-    }
+    });
     for (std::size_t j = 0; j < coverage.face_count; ++j) out.offsets[j + 1] += out.offsets[j];
     out.pixels.resize(out.offsets.back());
     out.areas.resize(out.offsets.back());
     std::vector<std::uint32_t> fill(out.offsets.begin(), out.offsets.end() - 1);
-    for (std::size_t p = 0; p < n; ++p) {  // pixels in increasing order → sorted per face
-        const PixelCoverage pc = coverage.at(p);
+    each_pixel([&](std::size_t p, const PixelCoverage& pc) {  // pixels in increasing order → sorted per face
         for (std::uint32_t k = 0; k < pc.count; ++k) {
             const std::uint32_t i = fill[pc.faces[k]]++;
             out.pixels[i] = static_cast<std::uint32_t>(p);
             out.areas[i] = pc.areas[k];
         }
-    }
+    });
     return Status::success();
 }
 

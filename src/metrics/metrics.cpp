@@ -78,6 +78,24 @@ Status both_explained_variations(const Coverage& cov, const ImageView& image, Se
     return Status::success();
 }
 
+// A label image (labels 0..count-1, row-major) as a coverage whose every pixel is whole
+// (a_pj ∈ {0, 1}), so that explained variation runs through the same code as for a mesh.
+Coverage whole_pixel_coverage(const std::vector<std::uint32_t>& labels, std::int32_t width, std::int32_t height,
+                              std::size_t count) {
+    Coverage cov;
+    cov.width = width;
+    cov.height = height;
+    cov.face_count = static_cast<std::uint32_t>(count);
+    cov.row_runs.push_back(0);
+    for (std::int32_t y = 0; y < height; ++y) {
+        const std::uint32_t* row = labels.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(width);
+        for (std::int32_t x = 0; x < width; ++x)
+            if (x == 0 || row[x] != row[x - 1]) cov.runs.push_back({static_cast<std::uint32_t>(x), row[x]});
+        cov.row_runs.push_back(cov.runs.size());
+    }
+    return cov;
+}
+
 // Labels renumbered 0..K-1 in increasing order of value; K = number of distinct labels.
 std::vector<std::uint32_t> dense_labels(const std::vector<std::uint32_t>& labels, std::size_t& distinct) {
     std::vector<std::uint32_t> values(labels);
@@ -414,7 +432,7 @@ Status score_mesh(const PolygonMesh& mesh, const Coverage& coverage, const Image
     if (coverage.width != image.width || coverage.height != image.height)
         return invalid("the coverage is " + size_text(coverage.width, coverage.height) + " but the image is " +
                        size_text(image.width, image.height));
-    if (coverage.face_count != mesh.faces.size() || coverage.pixel_face.size() != coverage.pixel_count())
+    if (coverage.face_count != mesh.faces.size() || !coverage.has_rows())
         return invalid("the coverage was not computed from this mesh");
     st = both_explained_variations(coverage, image, out);
     if (!st) return st;
@@ -450,15 +468,9 @@ Status score_labels(const LabelImage& labels, const ImageView& image, const Labe
     if (!st) return st;
     st = check_same_size(labels, image, "the label image");
     if (!st) return st;
-    // The labels as a coverage whose every pixel is whole (a_pj ∈ {0, 1}), so explained variation
-    // runs through the same code as for a mesh.
-    Coverage cov;
     std::size_t distinct = 0;
-    cov.pixel_face = dense_labels(labels.labels, distinct);
-    cov.width = labels.width;
-    cov.height = labels.height;
-    cov.face_count = static_cast<std::uint32_t>(distinct);
-    st = both_explained_variations(cov, image, out);
+    const std::vector<std::uint32_t> dense = dense_labels(labels.labels, distinct);
+    st = both_explained_variations(whole_pixel_coverage(dense, labels.width, labels.height, distinct), image, out);
     if (!st) return st;
     // Areas are pixel counts; perimeters count the pixel sides between different labels or on
     // the image border (the exact perimeter of the union of the label's pixel squares).
@@ -467,14 +479,14 @@ Status score_labels(const LabelImage& labels, const ImageView& image, const Labe
     for (std::int32_t y = 0; y < h; ++y) {
         for (std::int32_t x = 0; x < w; ++x) {
             const std::size_t p = static_cast<std::size_t>(y) * w + x;
-            const std::uint32_t l = cov.pixel_face[p];
+            const std::uint32_t l = dense[p];
             areas[l] += 1.0;
-            perimeters[l] += (x == 0 || cov.pixel_face[p - 1] != l) + (x == w - 1 || cov.pixel_face[p + 1] != l) +
-                             (y == 0 || cov.pixel_face[p - w] != l) + (y == h - 1 || cov.pixel_face[p + w] != l);
+            perimeters[l] += (x == 0 || dense[p - 1] != l) + (x == w - 1 || dense[p + 1] != l) +
+                             (y == 0 || dense[p - w] != l) + (y == h - 1 || dense[p + w] != l);
         }
     }
     out.segments = distinct;
-    out.compactness = compactness(areas, perimeters, static_cast<double>(cov.pixel_count()));
+    out.compactness = compactness(areas, perimeters, static_cast<double>(dense.size()));
     if (ground_truth == nullptr) return Status::success();
     std::vector<std::uint8_t> boundary;
     label_boundary_pixels(labels, boundary);

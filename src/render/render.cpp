@@ -39,17 +39,28 @@ Status check_colors(std::size_t faces, const std::vector<double>& colors, std::i
 }
 
 // Rows [y0, y1) of the reconstruction into dst (tightly packed): each pixel Σ area × colour over
-// the faces covering it, rounded (the box filter).
+// the faces covering it, rounded (the box filter). A run of whole pixels of one face is that
+// face's colour, rounded once (0 + 1 · c is c exactly: the same bytes as the sum).
 void fill_rows(const Coverage& cov, const std::vector<double>& colors, std::int32_t channels, std::size_t y0,
                std::size_t y1, std::uint8_t* dst) {
     const std::size_t w = static_cast<std::size_t>(cov.width);
-    for (std::size_t p = y0 * w; p < y1 * w; ++p, dst += channels) {
-        const PixelCoverage pc = cov.at(p);
-        for (std::int32_t c = 0; c < channels; ++c) {
-            double v = 0;
-            for (std::uint32_t k = 0; k < pc.count; ++k) v += pc.areas[k] * colors[pc.faces[k] * channels + c];
-            dst[c] = to_byte(v);
-        }
+    const std::size_t nc = static_cast<std::size_t>(channels);
+    for (std::size_t y = y0; y < y1; ++y, dst += w * nc) {
+        cov.for_each_run(
+            static_cast<std::int32_t>(y),
+            [&](std::uint32_t x0, std::uint32_t x1, std::uint32_t face) {
+                std::uint8_t bytes[3];
+                for (std::size_t c = 0; c < nc; ++c) bytes[c] = to_byte(colors[face * nc + c]);
+                for (std::size_t x = x0; x < x1; ++x)
+                    for (std::size_t c = 0; c < nc; ++c) dst[x * nc + c] = bytes[c];
+            },
+            [&](std::uint32_t x, const PixelCoverage& pc) {
+                for (std::size_t c = 0; c < nc; ++c) {
+                    double v = 0;
+                    for (std::uint32_t k = 0; k < pc.count; ++k) v += pc.areas[k] * colors[pc.faces[k] * nc + c];
+                    dst[x * nc + c] = to_byte(v);
+                }
+            });
     }
 }
 
@@ -73,8 +84,7 @@ Status fill_from_coverage(const Coverage& cov, const std::vector<double>& colors
 
 // render_coverage's checks of its inputs.
 Status check_coverage_colors(const Coverage& coverage, const std::vector<double>& colors, std::int32_t channels) {
-    if (coverage.width <= 0 || coverage.height <= 0 || coverage.pixel_face.size() != coverage.pixel_count())
-        return bad("render: the coverage is empty or inconsistent");
+    if (!coverage.has_rows()) return bad("render: the coverage is empty or inconsistent");
     return check_colors(coverage.face_count, colors, channels, "render");
 }
 
@@ -179,20 +189,22 @@ Status render_svg(const PolygonMesh& mesh, std::int32_t width, std::int32_t heig
 }
 
 Status compute_labels(const Coverage& coverage, std::vector<std::uint32_t>& labels) {
+    labels.clear();
+    if (!coverage.has_rows()) return bad("labels: the coverage is empty or inconsistent");
     labels.assign(coverage.pixel_count(), kNoIndex);
-    if (coverage.pixel_face.size() != coverage.pixel_count()) {
-        labels.clear();
-        return bad("labels: the coverage is empty or inconsistent");
-    }
-    for (std::size_t p = 0; p < labels.size(); ++p) {
-        const PixelCoverage pc = coverage.at(p);
-        double best = -1;
-        for (std::uint32_t k = 0; k < pc.count; ++k) {  // faces are sorted: strict > keeps the lower
-            if (pc.areas[k] > best) {
-                best = pc.areas[k];
-                labels[p] = pc.faces[k];
-            }
-        }
+    for (std::int32_t y = 0; y < coverage.height; ++y) {
+        std::uint32_t* row = labels.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(coverage.width);
+        coverage.for_each_run(
+            y, [&](std::uint32_t x0, std::uint32_t x1, std::uint32_t face) { std::fill(row + x0, row + x1, face); },
+            [&](std::uint32_t x, const PixelCoverage& pc) {
+                double best = -1;
+                for (std::uint32_t k = 0; k < pc.count; ++k) {  // faces are sorted: strict > keeps the lower
+                    if (pc.areas[k] > best) {
+                        best = pc.areas[k];
+                        row[x] = pc.faces[k];
+                    }
+                }
+            });
     }
     return Status::success();
 }
