@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace ccm {
@@ -379,17 +380,33 @@ Status check_no_gap(const std::vector<std::uint32_t>& owner, std::int32_t y0, st
     return Status::success();
 }
 
-// The band's rows [y0, y1) of `owner` as runs, appended to the coverage's: a run ends where the
-// value changes, except between two listed pixels, whose lists follow each other.
+// The band's rows [y0, y1) of `owner` as runs, appended to the coverage's: a run of whole pixels
+// ends where the value changes, a run of listed pixels where a pixel without a list comes (their
+// lists follow each other).
 void append_runs(const std::vector<std::uint32_t>& owner, std::int32_t y0, std::int32_t y1, std::int32_t width,
                  Coverage& cov) {
     const auto listed = [](std::uint32_t v) { return (v & Coverage::kMixed) != 0 && v != Coverage::kUncovered; };
+    const std::size_t w = static_cast<std::size_t>(width);
     for (std::int32_t y = y0; y < y1; ++y) {
-        const std::uint32_t* row = owner.data() + static_cast<std::size_t>(y - y0) * width;
-        cov.runs.push_back({0, row[0]});
-        for (std::int32_t x = 1; x < width; ++x) {
-            const std::uint32_t v = row[x], before = row[x - 1];
-            if (v != before && !(listed(v) && listed(before))) cov.runs.push_back({static_cast<std::uint32_t>(x), v});
+        const std::uint32_t* row = owner.data() + static_cast<std::size_t>(y - y0) * w;
+        std::uint32_t value = row[0];  // the current run's
+        cov.runs.push_back({0, value});
+        for (std::size_t x = 1; x < w; ++x) {
+            if (listed(value)) {
+                while (x < w && listed(row[x])) ++x;
+            } else {
+                // Whole pixels 16 at a time: one well-predicted test, and a loop of fixed
+                // length that the compiler turns into vector instructions.
+                for (; x + 16 <= w; x += 16) {
+                    std::uint32_t differ = 0;
+                    for (std::size_t k = 0; k < 16; ++k) differ |= row[x + k] ^ value;
+                    if (differ != 0) break;
+                }
+                while (x < w && row[x] == value) ++x;
+            }
+            if (x == w) break;
+            value = row[x];
+            cov.runs.push_back({static_cast<std::uint32_t>(x), value});
         }
         cov.row_runs.push_back(cov.runs.size());
     }
@@ -438,7 +455,10 @@ Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_
     sweep.pixel_first.assign(static_cast<std::size_t>(kRowsPerBand) * width + 2, 0);
     for (std::int32_t y0 = 0; y0 < height; y0 += kRowsPerBand) {
         const std::int32_t y1 = std::min(height, y0 + kRowsPerBand);
-        std::fill(owner.begin(), owner.end(), Coverage::kUncovered);
+        // kUncovered is all ones, so a byte fill sets it (memset: the word fill compiled to a
+        // loop of 8-byte stores, a sixth of the coverage's own time).
+        static_assert(Coverage::kUncovered == 0xFFFFFFFFu, "kUncovered must be all ones bytes");
+        std::memset(owner.data(), 0xFF, owner.size() * sizeof(std::uint32_t));
         activate_faces(mesh, y0, y1, width, height, options, sweep);
         st = sweep_band(y0, y1, width, height, options, owner, sweep);
         if (!st) return st;
