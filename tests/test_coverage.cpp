@@ -399,6 +399,8 @@ TEST_CASE("coverage: hostile input is reported, never crashes", "[coverage]") {
         PolygonMesh m = good;
         m.faces.erase(m.faces.begin() + 5);
         expect_error(m, 20, 10, "gap", StatusCode::invalid_argument);
+        PolygonMesh one_pixel{{{0, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, {{0, 1, 2, 3, 4, 5, 6, 7}}, {}};
+        expect_error(one_pixel, 3, 2, "gap at pixel (1, 1)", StatusCode::invalid_argument);  // the notch's pixel
     }
     SECTION("overlap") {
         PolygonMesh m = good;

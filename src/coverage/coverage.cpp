@@ -370,21 +370,12 @@ Status assemble_band(std::size_t band_first, std::int32_t width, const CoverageO
     return Status::success();
 }
 
-// With check_tiling: no pixel of the band's rows [y0, y1) (in `owner`) is left without a face.
-Status check_no_gap(const std::vector<std::uint32_t>& owner, std::int32_t y0, std::int32_t y1, std::int32_t width) {
-    const std::size_t n = static_cast<std::size_t>(y1 - y0) * width;
-    for (std::size_t i = 0; i < n; ++i)
-        if (owner[i] == Coverage::kUncovered)
-            return bad("faces do not tile the image: gap at pixel " +
-                       pixel_name(static_cast<std::size_t>(y0) * width + i, width) + ", no face covers it");
-    return Status::success();
-}
-
 // The band's rows [y0, y1) of `owner` as runs, appended to the coverage's: a run of whole pixels
 // ends where the value changes, a run of listed pixels where a pixel without a list comes (their
-// lists follow each other).
-void append_runs(const std::vector<std::uint32_t>& owner, std::int32_t y0, std::int32_t y1, std::int32_t width,
-                 Coverage& cov) {
+// lists follow each other). With check_tiling a run of uncovered pixels is a gap: the first one
+// is reported.
+Status append_runs(const std::vector<std::uint32_t>& owner, std::int32_t y0, std::int32_t y1, std::int32_t width,
+                   bool check_tiling, Coverage& cov) {
     const auto listed = [](std::uint32_t v) { return (v & Coverage::kMixed) != 0 && v != Coverage::kUncovered; };
     const std::size_t w = static_cast<std::size_t>(width);
     for (std::int32_t y = y0; y < y1; ++y) {
@@ -395,12 +386,15 @@ void append_runs(const std::vector<std::uint32_t>& owner, std::int32_t y0, std::
             if (listed(value)) {
                 while (x < w && listed(row[x])) ++x;
             } else {
-                // Whole pixels 16 at a time: one well-predicted test, and a loop of fixed
-                // length that the compiler turns into vector instructions.
+                // Whole pixels 16 at a time: a mask of the ones that differ, then the first of
+                // them by its lowest bit, so that a run's end costs one mispredicted branch.
                 for (; x + 16 <= w; x += 16) {
                     std::uint32_t differ = 0;
-                    for (std::size_t k = 0; k < 16; ++k) differ |= row[x + k] ^ value;
-                    if (differ != 0) break;
+                    for (unsigned k = 0; k < 16; ++k) differ |= static_cast<std::uint32_t>(row[x + k] != value) << k;
+                    if (differ != 0) {
+                        x += detail::lowest_set_bit(differ);
+                        break;
+                    }
                 }
                 while (x < w && row[x] == value) ++x;
             }
@@ -409,7 +403,13 @@ void append_runs(const std::vector<std::uint32_t>& owner, std::int32_t y0, std::
             cov.runs.push_back({static_cast<std::uint32_t>(x), value});
         }
         cov.row_runs.push_back(cov.runs.size());
+        if (check_tiling)
+            for (std::size_t k = cov.row_runs[static_cast<std::size_t>(y)]; k < cov.runs.size(); ++k)
+                if (cov.runs[k].value == Coverage::kUncovered)
+                    return bad("faces do not tile the image: gap at pixel (" + std::to_string(cov.runs[k].x) + ", " +
+                               std::to_string(y) + "), no face covers it");
     }
+    return Status::success();
 }
 
 }  // namespace
@@ -464,9 +464,8 @@ Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_
         if (!st) return st;
         sort_by_pixel(sweep);
         st = assemble_band(static_cast<std::size_t>(y0) * width, width, options, sweep, owner, cov);
-        if (st && options.check_tiling) st = check_no_gap(owner, y0, y1, width);
+        if (st) st = append_runs(owner, y0, y1, width, options.check_tiling, cov);
         if (!st) return st;
-        append_runs(owner, y0, y1, width, cov);
     }
     if (!sweep.active.empty())
         return Status::error(StatusCode::internal_error, "coverage: a face reaches below the image");
