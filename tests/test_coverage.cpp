@@ -103,6 +103,26 @@ TEST_CASE("coverage: known answers", "[coverage]") {
     }
 }
 
+TEST_CASE("coverage: a row of listed pixels is split into runs of at most kMaxListedRun", "[coverage]") {
+    // A horizontal edge through the middle of row 1: all 100 of its pixels have two faces.
+    PolygonMesh m{{{0, 0}, {100, 0}, {100, 1.5}, {0, 1.5}, {100, 4}, {0, 4}}, {{1, 2, 3, 0}, {2, 4, 5, 3}}, {}};
+    Coverage c;
+    const Status st = compute_coverage(m, 100, 4, {}, c);
+    INFO(st.message);
+    REQUIRE(st.ok());
+    REQUIRE(c.has_rows());
+    static_assert(Coverage::kMaxListedRun == 16, "row 1 below: 6 runs of 16 pixels and one of 4");
+    CHECK(c.row_runs[2] - c.row_runs[1] == 7);
+    for (std::uint32_t x = 0; x < 100; ++x) {
+        CHECK(area_of(c, 100 + x, 0) == 0.5);
+        CHECK(area_of(c, 100 + x, 1) == 0.5);
+        CHECK(c.at(100 + x).count == 2);
+    }
+    CHECK(c.row_runs[1] - c.row_runs[0] == 1);  // rows 0, 2 and 3: one whole run each
+    CHECK(whole_face(c, 0) == 0u);
+    CHECK(whole_face(c, 399) == 1u);
+}
+
 TEST_CASE("coverage: T-junctions (a vertex on a neighbour's edge) tile within rounding", "[coverage]") {
     // Vertex 4 = (2, 1) lies on the edge (0, 0.7)-(4, 1.3) of the top face, which does not list it.
     PolygonMesh m{{{0, 0}, {4, 0}, {4, 1.3}, {0, 0.7}, {2, 1.0}, {2, 2}, {0, 2}, {4, 2}},
@@ -299,9 +319,12 @@ TEST_CASE("coverage: rows of runs; the mixed pixels' lists follow each other in 
                 CHECK(c.runs[k].x < static_cast<std::uint32_t>(w));
                 const bool listed = (c.runs[k].value & Coverage::kMixed) != 0,
                            listed_before = (c.runs[k - 1].value & Coverage::kMixed) != 0;
-                CHECK(!(listed && listed_before));
+                if (listed_before) CHECK(c.runs[k].x - c.runs[k - 1].x <= Coverage::kMaxListedRun);
+                if (listed && listed_before) CHECK(c.runs[k].x - c.runs[k - 1].x == Coverage::kMaxListedRun);
                 CHECK(c.runs[k].value != c.runs[k - 1].value);
             }
+            const CoverageRun& last = c.runs[c.row_runs[y + 1] - 1];
+            if ((last.value & Coverage::kMixed) != 0) CHECK(w - last.x <= Coverage::kMaxListedRun);
         }
         // Pixel by pixel, as the rows' walk gives them: each whole run's face, and each listed
         // pixel's list starting where the one before ended; at() finds the same.

@@ -99,9 +99,13 @@ struct Coverage {
     /// CoverageRun::value of pixels no face covers (only without check_tiling).
     static constexpr std::uint32_t kUncovered = 0xFFFFFFFFu;
     static constexpr double kUnitArea = 1.0;
+    /// A run of listed pixels holds at most this many, so that at() walks at most this many lists
+    /// less one (a horizontal edge can make a whole row listed).
+    static constexpr std::size_t kMaxListedRun = 16;
 
     /// The runs of every row, row after row; within a row by x, the first at x = 0, no two
-    /// neighbours alike (two runs of listed pixels are one).
+    /// neighbours alike (two runs of listed pixels side by side only when the first holds
+    /// kMaxListedRun pixels).
     std::vector<CoverageRun> runs;
     /// height + 1 entries: row y's runs are runs[row_runs[y] .. row_runs[y + 1]).
     std::vector<std::size_t> row_runs;

@@ -372,8 +372,8 @@ Status assemble_band(std::size_t band_first, std::int32_t width, const CoverageO
 
 // The band's rows [y0, y1) of `owner` as runs, appended to the coverage's: a run of whole pixels
 // ends where the value changes, a run of listed pixels where a pixel without a list comes (their
-// lists follow each other). With check_tiling a run of uncovered pixels is a gap: the first one
-// is reported.
+// lists follow each other) or after Coverage::kMaxListedRun of them. With check_tiling a run of
+// uncovered pixels is a gap: the first one is reported.
 Status append_runs(const std::vector<std::uint32_t>& owner, std::int32_t y0, std::int32_t y1, std::int32_t width,
                    bool check_tiling, Coverage& cov) {
     const auto listed = [](std::uint32_t v) { return (v & Coverage::kMixed) != 0 && v != Coverage::kUncovered; };
@@ -381,10 +381,12 @@ Status append_runs(const std::vector<std::uint32_t>& owner, std::int32_t y0, std
     for (std::int32_t y = y0; y < y1; ++y) {
         const std::uint32_t* row = owner.data() + static_cast<std::size_t>(y - y0) * w;
         std::uint32_t value = row[0];  // the current run's
+        std::size_t start = 0;         // and its first pixel
         cov.runs.push_back({0, value});
         for (std::size_t x = 1; x < w; ++x) {
             if (listed(value)) {
-                while (x < w && listed(row[x])) ++x;
+                const std::size_t end = std::min(w, start + Coverage::kMaxListedRun);
+                while (x < end && listed(row[x])) ++x;
             } else {
                 // Whole pixels 16 at a time: a mask of the ones that differ, then the first of
                 // them by its lowest bit, so that a run's end costs one mispredicted branch.
@@ -400,6 +402,7 @@ Status append_runs(const std::vector<std::uint32_t>& owner, std::int32_t y0, std
             }
             if (x == w) break;
             value = row[x];
+            start = x;
             cov.runs.push_back({static_cast<std::uint32_t>(x), value});
         }
         cov.row_runs.push_back(cov.runs.size());
