@@ -4,6 +4,7 @@
 #include "catch2/catch.hpp"
 
 #include "ccm/io.hpp"
+#include "ccm/lsd.hpp"
 #include "ccm/pipeline.hpp"
 #include "support/rng.hpp"
 #include "support/run_command.hpp"
@@ -133,6 +134,32 @@ TEST_CASE("pipeline: bit-identical on two runs, colour input", "[pipeline]") {
     CHECK(a.fit.channels == 3);
     CHECK(a.nrms_rgb >= 0);
     CHECK(a.nrms > 0);
+    // The colour image goes to LSD as it is and the pipeline makes its gray after LSD: the
+    // segments are those of LSD on the gray image, and the mesh and gray nRMS those of a run on
+    // the gray image (8-bit and 16-bit samples).
+    for (const ccm::SampleType type : {ccm::SampleType::u8, ccm::SampleType::u16}) {
+        ccm::Image colour;
+        if (type == ccm::SampleType::u8) {
+            colour = img;
+        } else {
+            REQUIRE(colour.resize(80, 60, 3, ccm::SampleType::u16).ok());
+            for (std::size_t i = 0; i < img.bytes.size(); ++i) colour.u16_data()[i] = static_cast<std::uint16_t>(img.bytes[i] * 257);
+        }
+        ccm::Image gray;
+        REQUIRE(ccm::to_gray(colour.view(), gray).ok());
+        std::vector<ccm::Segment> segments;
+        REQUIRE(ccm::detect_segments(gray.view(), ccm::LsdOptions{}, segments).ok());
+        ccm::PipelineResult from_colour, from_gray;
+        REQUIRE(ccm::run_pipeline(colour.view(), checked(), from_colour).ok());
+        REQUIRE(ccm::run_pipeline(gray.view(), checked(), from_gray).ok());
+        REQUIRE(from_colour.segments.size() == segments.size());
+        for (std::size_t i = 0; i < segments.size(); ++i) {
+            CHECK(from_colour.segments[i].a == segments[i].a);
+            CHECK(from_colour.segments[i].b == segments[i].b);
+        }
+        CHECK(from_colour.polygons.faces == from_gray.polygons.faces);
+        CHECK(from_colour.nrms == from_gray.nrms);
+    }
 }
 
 TEST_CASE("pipeline: without keep_triangles the triangulation is released, its count kept, the rest the same",

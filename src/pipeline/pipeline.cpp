@@ -243,19 +243,40 @@ PipelineOptions with_one_angle_bound(const PipelineOptions& given) {
     return options;
 }
 
+// The gray image: LSD's input and the reference for the gray nRMS (the authors' program reads the
+// image as 8-bit gray). A one-channel image is its own gray image (to_gray would copy it sample
+// for sample): no copy, one byte per pixel less for the whole run; else it is made in `gray`.
+Status gray_of(const ImageView& image, Image& gray, ImageView& view) {
+    view = image;
+    if (image.channels == 1) return Status::success();
+    const Status st = to_gray(image, gray);
+    if (!st) return stage_error("gray", st);
+    view = gray.view();
+    return Status::success();
+}
+
 // 1. LSD on the gray image (on the colour image with colour edges), then, in error mode, the
-// segment selection.
-Status lsd_stage(const ImageView& image, const ImageView& gray_view, const PipelineOptions& options,
-                 PipelineResult& result) {
+// segment selection; `gray` and `gray_view` receive the gray image (gray_of). An 8- or 16-bit
+// colour image goes to LSD as it is: LSD makes the same gray of it (to_gray) and frees it once
+// it has sampled it, so the gray made here afterwards is never held beside LSD's buffers (a
+// byte per pixel less at the peak of a colour run, which is LSD's). A float image is made gray
+// first, as before: LSD would check its alpha for finite values too, which the gray never reads.
+Status lsd_stage(const ImageView& image, const PipelineOptions& options, PipelineResult& result, Image& gray,
+                 ImageView& gray_view) {
     const Clock::time_point t0 = Clock::now();
     LsdOptions lsd = options.lsd;
     lsd.limits = options.limits;
     lsd.threads = options.threads;
     lsd.color_gradient = image.channels >= 3 && use_color_edges(options);
     result.color_edges = lsd.color_gradient;
-    const ImageView& lsd_image = lsd.color_gradient ? image : gray_view;
-    Status st = detect_segments(lsd_image, lsd, result.segments);
+    const bool gray_first = image.type == SampleType::f32;
+    Status st = gray_first ? gray_of(image, gray, gray_view) : Status::success();
+    if (!st) return st;
+    st = detect_segments(lsd.color_gradient || !gray_first ? image : gray_view, lsd, result.segments);
     if (!st) return stage_error("lsd", st);
+    if (!gray_first) st = gray_of(image, gray, gray_view);
+    if (!st) return st;
+    const ImageView& lsd_image = lsd.color_gradient ? image : gray_view;
     if (options.method == Method::ccm) {
         st = select_segments(lsd_image, options, result);
         if (!st) return st;
@@ -376,18 +397,6 @@ Status check_meshes(const PipelineOptions& options, PipelineResult& result) {
     return Status::success();
 }
 
-// The gray image: LSD's input and the reference for the gray nRMS (the authors' program reads the
-// image as 8-bit gray). A one-channel image is its own gray image (to_gray would copy it sample
-// for sample): no copy, one byte per pixel less for the whole run; else it is made in `gray`.
-Status gray_of(const ImageView& image, Image& gray, ImageView& view) {
-    view = image;
-    if (image.channels == 1) return Status::success();
-    const Status st = to_gray(image, gray);
-    if (!st) return stage_error("gray", st);
-    view = gray.view();
-    return Status::success();
-}
-
 // The steps of run_pipeline, into a fresh `result`.
 Status run_steps(const ImageView& image, const PipelineOptions& options, PipelineResult& result) {
     const Clock::time_point t_start = Clock::now();
@@ -399,10 +408,7 @@ Status run_steps(const ImageView& image, const PipelineOptions& options, Pipelin
 
     Image gray;
     ImageView gray_view;
-    st = gray_of(image, gray, gray_view);
-    if (!st) return st;
-
-    st = lsd_stage(image, gray_view, options, result);
+    st = lsd_stage(image, options, result, gray, gray_view);
     if (st && options.method == Method::voronoi) {
         st = voronoi_stage(gray_view, options, result);
     } else {
