@@ -693,7 +693,7 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
     }
     const bool beside = st && overlay_beside(cfg, img);
     // The colours are fitted below, on their own: after the memory the stages before left free
-    // is given back (the coverage's per-pixel arrays come next, the run's peak), and beside the
+    // is given back (the coverage and the fit come next, the peak of a busy image), and beside the
     // overlay when it is drawn there. The same bits as in run_pipeline.
     options.fit_colors = false;
     if (st) st = run_pipeline(img.view(), options, r);

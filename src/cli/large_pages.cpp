@@ -2,7 +2,7 @@
 // pieces (docs/threads.md#memory-and-page-faults).
 //
 // Why: a run touches tens of megabytes of fresh memory once (LSD's scaled image and seed list,
-// the coverage's per-pixel arrays, the pictures), and on Linux each 4 KiB page costs a fault
+// the coverage's lists, the pictures), and on Linux each 4 KiB page costs a fault
 // on first touch, which was about a quarter of a 4-megapixel run on a virtual machine. Two
 // kinds of advice to the kernel cut that down:
 // - blocks of 2 MiB and more are marked for transparent huge pages (madvise MADV_HUGEPAGE): a
