@@ -458,8 +458,7 @@ Status compute_coverage(const PolygonMesh& mesh, std::int32_t width, std::int32_
     sweep.pixel_first.assign(static_cast<std::size_t>(kRowsPerBand) * width + 2, 0);
     for (std::int32_t y0 = 0; y0 < height; y0 += kRowsPerBand) {
         const std::int32_t y1 = std::min(height, y0 + kRowsPerBand);
-        // kUncovered is all ones, so a byte fill sets it (memset: the word fill compiled to a
-        // loop of 8-byte stores, a sixth of the coverage's own time).
+        // Every pixel kUncovered until a face claims it; kUncovered is all ones, so a byte fill.
         static_assert(Coverage::kUncovered == 0xFFFFFFFFu, "kUncovered must be all ones bytes");
         std::memset(owner.data(), 0xFF, owner.size() * sizeof(std::uint32_t));
         activate_faces(mesh, y0, y1, width, height, options, sweep);
