@@ -21,6 +21,7 @@
 
 #include "ccm/core.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -180,14 +181,10 @@ struct Coverage {
         const std::size_t w = static_cast<std::size_t>(width);
         const std::size_t y = p / w;
         const std::uint32_t x = static_cast<std::uint32_t>(p % w);
-        const CoverageRun* first = runs.data() + row_runs[y];
-        const CoverageRun* last = runs.data() + row_runs[y + 1];
-        const CoverageRun* r = first;  // the last run starting at or before x (the first starts at 0)
-        for (std::size_t n = static_cast<std::size_t>(last - first); n > 1;) {
-            const std::size_t half = n / 2;
-            if (r[half].x <= x) r += half, n -= half;
-            else n = half;
-        }
+        // The last run starting at or before x (the row's first starts at 0).
+        const CoverageRun* r = std::upper_bound(runs.data() + row_runs[y], runs.data() + row_runs[y + 1], x,
+                                                [](std::uint32_t px, const CoverageRun& run) { return px < run.x; }) -
+                               1;
         if (r->value == kUncovered) return {};
         if ((r->value & kMixed) == 0) return {&r->value, &kUnitArea, 1};
         std::size_t e = r->value & ~kMixed;
