@@ -191,6 +191,32 @@ TEST_CASE("pipeline: without keep_triangles the triangulation is released, its c
     }
 }
 
+// The pipeline builds G without measuring each segment's distance to it (PipelineOptions::pslg):
+// asked for, the distances are there, one per segment and within epsilon, and G and the mesh
+// are the same.
+TEST_CASE("pipeline: the distances to G only when asked for, the mesh the same", "[pipeline]") {
+    ccm::Image img = gray_image(120, 90, 30);
+    fill_rect(img, 10, 12, 70, 60, 200);
+    fill_rect(img, 50, 30, 110, 80, 120);
+    ccm::PipelineOptions plain = checked();
+    ccm::PipelineOptions measured = plain;
+    CHECK_FALSE(plain.pslg.report_distances);
+    measured.pslg.report_distances = true;
+    ccm::PipelineResult a, b;
+    REQUIRE(ccm::run_pipeline(img.view(), plain, a).ok());
+    REQUIRE(ccm::run_pipeline(img.view(), measured, b).ok());
+    CHECK(a.pslg_report.max_distance_px.empty());
+    REQUIRE(a.segments.size() >= 4);
+    REQUIRE(b.pslg_report.max_distance_px.size() == b.segments.size());
+    for (double d : b.pslg_report.max_distance_px) CHECK(d <= measured.pslg.min_distance_px + 1e-6);
+    CHECK(b.graph.vertices == a.graph.vertices);
+    CHECK(b.graph.segments == a.graph.segments);
+    CHECK(b.polygons.faces == a.polygons.faces);
+    REQUIRE(b.polygons.vertices.size() == a.polygons.vertices.size());
+    for (std::size_t i = 0; i < a.polygons.vertices.size(); ++i) CHECK(b.polygons.vertices[i] == a.polygons.vertices[i]);
+    CHECK(b.nrms == a.nrms);
+}
+
 TEST_CASE("pipeline: seeded noise stays within limits and keeps the guarantees", "[pipeline]") {
     SplitMix64 rng{12345};
     ccm::Image img = gray_image(160, 120, 0);

@@ -65,7 +65,7 @@ struct PslgOptions {
     /// inserted and coverage is not promised for them. 0 keeps all (coverage for every segment).
     double min_segment_length_px = 0.0;
     /// Fill PslgReport::max_distance_px (adds 1.5-3x the build time: 1 ms on camera, 40 ms on
-    /// aloe.jpg; the pipeline may turn it off).
+    /// aloe.jpg; the pipeline turns it off, PipelineOptions::pslg).
     bool report_distances = true;
     /// Work budget, in neighbour-grid entries scanned (PslgReport::work): 0 = automatic,
     /// 256 x (segments + 64). Real LSD output needs 15-30 per segment; 200 lines through one
