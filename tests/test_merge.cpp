@@ -6,6 +6,7 @@
 
 #include "ccm/merge.hpp"
 #include "ccm/predicates.hpp"
+#include "merge/merge_internal.hpp"
 #include "support/rng.hpp"
 
 #include <algorithm>
@@ -436,4 +437,38 @@ TEST_CASE("merge_convex rejects hostile input", "[merge]") {
     opt.perturb_distance_px = -1;
     CHECK(ccm::merge_convex(m, opt, out, rep).code == ccm::StatusCode::invalid_argument);
     CHECK(out.faces.empty());
+}
+
+// The merge's queue order (longest first, ties by the smaller half-edge) by its radix sort is
+// std::sort's with QueueOrder, on seeded entries: lengths over many binades, from a few distinct
+// values (many ties), zero, and sizes around the one-entry and one-digit cases.
+TEST_CASE("merge: the queue's radix sort orders as std::sort with QueueOrder", "[merge]") {
+    ccm::testing::SplitMix64 rng{20261225};
+    std::vector<ccm::merge_detail::QueueEntry> scratch;
+    for (int trial = 0; trial < 400; ++trial) {
+        const std::size_t n = trial < 5 ? static_cast<std::size_t>(trial) : 1 + rng.below(trial % 7 == 0 ? 20000 : 700);
+        const int distinct = trial % 3 == 0 ? 1 + static_cast<int>(rng.below(5)) : 0;  // 0: any length
+        std::vector<double> pool;
+        for (int k = 0; k < distinct; ++k) pool.push_back(k == 0 ? 0.0 : std::ldexp(rng.uniform(1, 2), static_cast<int>(rng.below(40)) - 20));
+        std::vector<ccm::merge_detail::QueueEntry> entries;
+        std::uint32_t edge = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            edge += 1 + static_cast<std::uint32_t>(rng.below(3));  // increasing, as the merge fills them
+            const double length2 = distinct > 0 ? pool[rng.below(static_cast<std::uint32_t>(pool.size()))]
+                                                : std::ldexp(rng.uniform(), static_cast<int>(rng.below(60)) - 30);
+            entries.push_back({length2, edge, static_cast<std::uint32_t>(rng.below(1000))});
+        }
+        std::vector<ccm::merge_detail::QueueEntry> expected = entries;
+        std::sort(expected.begin(), expected.end(), [](const auto& x, const auto& y) {
+            return ccm::merge_detail::QueueOrder()(y, x);
+        });
+        ccm::merge_detail::sort_longest_first(entries, scratch);
+        INFO("trial " << trial << ", " << n << " entries");
+        REQUIRE(entries.size() == expected.size());
+        bool same = true;
+        for (std::size_t i = 0; i < n; ++i)
+            same = same && entries[i].length2 == expected[i].length2 && entries[i].edge == expected[i].edge &&
+                   entries[i].stamp == expected[i].stamp;
+        CHECK(same);
+    }
 }

@@ -40,6 +40,11 @@ struct QueueOrder {
     }
 };
 
+/// `entries`, filled in increasing order of their half-edges, into QueueOrder's order from the
+/// top: longest first, and among equal lengths the smaller half-edge first. `scratch` is working
+/// room (its contents are lost). The same sequence as std::sort with that order, which is total.
+void sort_longest_first(std::vector<QueueEntry>& entries, std::vector<QueueEntry>& scratch);
+
 enum class Field : std::uint8_t { next, prev, twin, alive, constrained, degree, vert_edge, pos };
 
 struct JournalEntry {
@@ -287,6 +292,7 @@ private:
     // much more cache-friendly than a heap of every edge) plus a heap for edges pushed later
     // (made by vertex removals, or re-queued in pass 2); pop takes the better of the two heads.
     std::vector<QueueEntry> base_;
+    std::vector<QueueEntry> sort_scratch_;  // sort_longest_first's room, kept between passes
     std::size_t cursor_ = 0;
     std::priority_queue<QueueEntry, std::vector<QueueEntry>, QueueOrder> extra_;
     bool filling_ = false;
