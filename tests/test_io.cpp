@@ -619,6 +619,49 @@ TEST_CASE("PNM round trips, 8 and 16 bit, gray and colour", "[io][pnm]") {
             }
 }
 
+// load_image reads a PGM/PPM file's samples in place in the file's buffer (decode_pnm_in_place):
+// the same image, or the same error, as decoding the bytes from memory, on seeded files of 8 and
+// 16 bits, gray and colour, with header comments, bytes after the samples, truncated samples, a
+// truncated header and a bad maxval.
+TEST_CASE("PNM files load as their bytes decode from memory", "[io][pnm]") {
+    const std::string dir = ccm_test::make_temp_dir("io_pnm_file");
+    ccm::testing::SplitMix64 rng{20261225};
+    for (int trial = 0; trial < 60; ++trial) {
+        const ccm::SampleType type = trial % 2 ? ccm::SampleType::u16 : ccm::SampleType::u8;
+        const std::int32_t c = trial % 4 < 2 ? 1 : 3;
+        const ccm::Image img = make_image(1 + static_cast<std::int32_t>(rng.below(40)), 1 + static_cast<std::int32_t>(rng.below(30)), c,
+                                          type, Content::random, rng.next());
+        std::vector<std::uint8_t> pnm;
+        REQUIRE(ccm::encode_pnm(img.view(), pnm).ok());
+        const int variant = trial % 6;
+        if (variant == 1) pnm.insert(pnm.begin() + 3, {'#', ' ', 'n', 'o', 't', 'e', '\n'});  // a comment
+        if (variant == 2) pnm.insert(pnm.end(), {1, 2, 3});                          // bytes after the samples
+        if (variant == 3) pnm.resize(pnm.size() - 1 - rng.below(static_cast<std::uint32_t>(img.bytes.size())));
+        if (variant == 4) pnm.resize(6);                                             // inside the header
+        if (variant == 5) {                                                          // maxval 0
+            const std::string header = "P5\n2 2\n0\n";
+            pnm.assign(header.begin(), header.end());
+            pnm.insert(pnm.end(), 4, 7);
+        }
+        const std::string path = dir + "/t.pnm";
+        REQUIRE(ccm::write_file(path, pnm.data(), pnm.size()).ok());
+        ccm::Image from_file, from_memory;
+        const ccm::Status a = ccm::load_image(path, from_file);
+        const ccm::Status b = ccm::load_image_from_memory(pnm.data(), pnm.size(), from_memory, ccm::Limits{}, path.c_str());
+        INFO("trial " << trial << ": " << b.message);
+        CHECK(a.code == b.code);
+        CHECK(a.message == b.message);
+        CHECK(b.ok() == (variant <= 2));
+        if (!b.ok()) {
+            CHECK(from_file.empty());
+            continue;
+        }
+        require_same(from_file, img);
+        require_same(from_memory, img);
+    }
+    ccm_test::run_command("rm -rf " + ccm_test::shell_quote(dir));
+}
+
 TEST_CASE("PNM known answer and alpha dropping", "[io][pnm]") {
     const std::uint8_t ga[4] = {10, 255, 20, 0};  // two gray+alpha pixels
     std::vector<std::uint8_t> out;

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace ccm::detail {
 
@@ -39,5 +40,11 @@ bool looks_like_pnm(const std::uint8_t* data, std::size_t size);
 /// "P6" directly followed by digits). Refuses a magic number not followed by whitespace.
 Status decode_pnm(const std::uint8_t* data, std::size_t size, const Limits& limits, const std::string& name,
                   Image& out);
+
+/// decode_pnm of a whole file's bytes, which `file` gives up: the samples are moved to its front
+/// and it becomes the image's buffer, so a load holds them once (not as the file's bytes and a
+/// copy), and touches half the fresh memory. On error `file` is unchanged.
+Status decode_pnm_in_place(std::vector<std::uint8_t>& file, const Limits& limits, const std::string& name,
+                           Image& out);
 
 }  // namespace ccm::detail

@@ -48,9 +48,20 @@ bool looks_like_pnm(const std::uint8_t* data, std::size_t size) {
     return size >= 2 && data[0] == 'P' && (data[1] == '5' || data[1] == '6');
 }
 
-Status decode_pnm(const std::uint8_t* data, std::size_t size, const Limits& limits, const std::string& name,
-                  Image& out) {
-    out = Image{};
+namespace {
+
+// Where a binary PGM/PPM's samples are and what they are, from its header.
+struct PnmLayout {
+    std::int32_t width = 0, height = 0, channels = 0;
+    bool sixteen = false;    // maxval > 255: two big-endian bytes a sample
+    std::size_t start = 0;   // the first sample byte
+    std::size_t bytes = 0;   // the sample bytes, all present in the data
+};
+
+// The header of data[0 .. size), which looks_like_pnm, with every check: its numbers, maxval,
+// the dimensions against `limits`, and that all the samples are there.
+Status read_pnm_header(const std::uint8_t* data, std::size_t size, const Limits& limits, const std::string& name,
+                       PnmLayout& layout) {
     const int channels = data[1] == '6' ? 3 : 1;
     std::size_t pos = 2;
     std::int64_t width = 0, height = 0, maxval = 0;
@@ -70,27 +81,64 @@ Status decode_pnm(const std::uint8_t* data, std::size_t size, const Limits& limi
                              name + ": PNM maxval " + std::to_string(maxval) + " is not in 1..65535");
     Status s = check_dimensions(width, height, limits, name);
     if (!s) return s;
-    const bool sixteen = maxval > 255;
-    const std::size_t sample = sixteen ? 2 : 1;
-    const std::size_t need = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
-                             static_cast<std::size_t>(channels) * sample;
-    if (size - pos < need)
+    layout.width = static_cast<std::int32_t>(width);
+    layout.height = static_cast<std::int32_t>(height);
+    layout.channels = channels;
+    layout.sixteen = maxval > 255;
+    layout.start = pos;
+    layout.bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
+                   static_cast<std::size_t>(channels) * (layout.sixteen ? 2 : 1);
+    if (size - pos < layout.bytes)
         return Status::error(StatusCode::decode_error,
                              name + ": truncated PNM data (" + std::to_string(size - pos) + " of " +
-                                 std::to_string(need) + " sample bytes)");
-    Image img;
-    s = img.resize(static_cast<std::int32_t>(width), static_cast<std::int32_t>(height), channels,
-                   sixteen ? SampleType::u16 : SampleType::u8, limits);
-    if (!s) return Status::error(s.code, name + ": " + s.message);
-    const std::uint8_t* src = data + pos;
-    if (sixteen) {
-        std::uint16_t* dst = img.u16_data();
-        for (std::size_t i = 0; i < need / 2; ++i)
-            dst[i] = static_cast<std::uint16_t>((src[2 * i] << 8) | src[2 * i + 1]);  // big-endian
-    } else {
-        std::memcpy(img.bytes.data(), src, need);
+                                 std::to_string(layout.bytes) + " sample bytes)");
+    return Status::success();
+}
+
+// The samples at src into dst in native byte order (16-bit ones swapped from big-endian). dst
+// may be src itself or lie before it in the same buffer: every sample is read before its bytes
+// or any later ones are written.
+void move_pnm_samples(const std::uint8_t* src, const PnmLayout& layout, std::uint8_t* dst) {
+    if (!layout.sixteen) {
+        std::memmove(dst, src, layout.bytes);
+        return;
     }
+    for (std::size_t i = 0; i < layout.bytes; i += 2) {
+        const std::uint16_t v = static_cast<std::uint16_t>((src[i] << 8) | src[i + 1]);
+        std::memcpy(dst + i, &v, 2);
+    }
+}
+
+}  // namespace
+
+Status decode_pnm(const std::uint8_t* data, std::size_t size, const Limits& limits, const std::string& name,
+                  Image& out) {
+    out = Image{};
+    PnmLayout layout;
+    Status s = read_pnm_header(data, size, limits, name, layout);
+    if (!s) return s;
+    Image img;
+    s = img.resize(layout.width, layout.height, layout.channels, layout.sixteen ? SampleType::u16 : SampleType::u8,
+                   limits);
+    if (!s) return Status::error(s.code, name + ": " + s.message);
+    move_pnm_samples(data + layout.start, layout, img.bytes.data());
     out = std::move(img);
+    return Status::success();
+}
+
+Status decode_pnm_in_place(std::vector<std::uint8_t>& file, const Limits& limits, const std::string& name,
+                           Image& out) {
+    out = Image{};
+    PnmLayout layout;
+    const Status s = read_pnm_header(file.data(), file.size(), limits, name, layout);
+    if (!s) return s;
+    move_pnm_samples(file.data() + layout.start, layout, file.data());
+    file.resize(layout.bytes);
+    out.width = layout.width;
+    out.height = layout.height;
+    out.channels = layout.channels;
+    out.type = layout.sixteen ? SampleType::u16 : SampleType::u8;
+    out.bytes = std::move(file);
     return Status::success();
 }
 

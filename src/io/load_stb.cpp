@@ -174,6 +174,7 @@ Status load_image(const std::string& path, Image& out, const Limits& limits) {
     std::vector<std::uint8_t> bytes;
     Status s = read_file(path, bytes);
     if (!s) return s;
+    if (detail::looks_like_pnm(bytes.data(), bytes.size())) return detail::decode_pnm_in_place(bytes, limits, path, out);
     return load_image_from_memory(bytes.data(), bytes.size(), out, limits, path.c_str());
 }
 
