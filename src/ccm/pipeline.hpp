@@ -60,9 +60,9 @@ struct PipelineOptions {
     LsdOptions lsd;  ///< its color_gradient is set from color_edges
     ColorEdges color_edges = ColorEdges::off;
     /// G's options, with report_distances off: nothing after G reads PslgReport::max_distance_px,
-    /// and measuring every segment's distance to G took about half of G's time (aloe: 21.7 ms
-    /// with it). Set it to have them reported; validate checks that G covers every segment
-    /// exactly either way.
+    /// and measuring every segment's distance to G took about half of G's time (aloe: 22.3 ms
+    /// with it, 10.8 without). Set it to have them reported; validate checks that G covers
+    /// every segment exactly either way.
     PslgOptions pslg = [] {
         PslgOptions o;
         o.report_distances = false;

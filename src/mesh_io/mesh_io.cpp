@@ -223,7 +223,9 @@ Status write_off(const PolygonMesh& mesh, std::string& out) {
     out.clear();
     Status st = check_mesh(mesh, "OFF");
     if (!st) return st;
-    // About 40 bytes per vertex line and 5 per face index: one allocation, not a doubling series.
+    // Room for the whole text at once, not a doubling series of copies: a vertex or constrained
+    // edge line takes up to about 40 bytes, a face 8 and each of its indices 6 (aloe: 38, 2 and
+    // 5.4 on average).
     std::size_t indices = 0;
     for (const auto& f : mesh.faces) indices += f.size();
     out.reserve(64 + 40 * mesh.vertices.size() + 8 * mesh.faces.size() + 6 * indices + 40 * mesh.constrained_edges.size());
