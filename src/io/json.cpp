@@ -4,9 +4,9 @@
 // SPDX-License-Identifier: MIT
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
+#include "ccm/detail/append_number.hpp"
 #include "ccm/io.hpp"
 
-#include <charconv>
 #include <cmath>
 
 namespace ccm {
@@ -131,9 +131,7 @@ JsonWriter& JsonWriter::value(double number) {
 
 JsonWriter& JsonWriter::value(std::int64_t number) {
     before_value();
-    char buffer[32];
-    const auto r = std::to_chars(buffer, buffer + sizeof buffer, number);
-    text_.append(buffer, r.ptr);
+    detail::append_number(text_, number);
     if (stack_.empty()) text_ += '\n';
     return *this;
 }

@@ -7,9 +7,9 @@
 // SPDX-License-Identifier: MIT
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
+#include "ccm/detail/append_number.hpp"
 #include "ccm/io.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <utility>
 
@@ -25,13 +25,9 @@ double rounded(double v) {
 
 std::string num(double v) { return format_double(rounded(v)); }
 
-// num(v) appended without a temporary string: std::to_chars' shortest form, as format_double
-// writes it (the polygon loop's allocations were most of the SVG time).
-void append_num(std::string& out, double v) {
-    char buffer[64];
-    const auto r = std::to_chars(buffer, buffer + sizeof buffer, rounded(v));
-    out.append(buffer, r.ptr);
-}
+// num(v) appended without a temporary string (the polygon loop's allocations were most of the
+// SVG time).
+void append_num(std::string& out, double v) { detail::append_number(out, rounded(v)); }
 
 void append_colour(std::string& out, Rgb8 c) {
     static constexpr char kHex[] = "0123456789abcdef";
@@ -65,10 +61,8 @@ void SvgWriter::polygon(const std::vector<Vec2>& points, Rgb8 fill, double strok
                         std::int64_t id) {
     text_ += "<polygon";
     if (id >= 0) {
-        char buffer[24];
-        const auto r = std::to_chars(buffer, buffer + sizeof buffer, id);
         text_ += " id=\"f";
-        text_.append(buffer, r.ptr);
+        detail::append_number(text_, id);
         text_ += '"';
     }
     text_ += " points=\"";

@@ -1,5 +1,6 @@
 // mesh_io/mesh_io.cpp — OFF read/write and GeoJSON write of polygon meshes (mesh_io.hpp).
-// Locale-independent: numbers are parsed with std::from_chars and written with format_double.
+// Locale-independent: numbers are parsed with std::from_chars and written with std::to_chars
+// (detail::append_number, the text format_double gives).
 // Written for ccm.
 //
 // SPDX-License-Identifier: MIT
@@ -7,6 +8,7 @@
 
 #include "ccm/mesh_io.hpp"
 
+#include "ccm/detail/append_number.hpp"
 #include "ccm/io.hpp"
 
 #include <algorithm>
@@ -209,16 +211,6 @@ Status read_constrained_edges(OffLexer& lex, PolygonMesh& m) {
 
 }  // namespace
 
-// A number's text appended to `out` without a temporary string: std::to_chars, so a double
-// is its shortest form that reads back the same, as format_double writes it (the mesh is checked
-// finite first). The temporaries took half the time (aloe's 0.8 MB OFF: 2.7 ms, now 1.4).
-template <class Number>
-void append_number(std::string& out, Number v) {
-    char buffer[32];  // the longest shortest double, "-2.2250738585072014e-308", has 24
-    const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-    out.append(buffer, r.ptr);
-}
-
 Status write_off(const PolygonMesh& mesh, std::string& out) {
     out.clear();
     Status st = check_mesh(mesh, "OFF");
@@ -230,30 +222,30 @@ Status write_off(const PolygonMesh& mesh, std::string& out) {
     for (const auto& f : mesh.faces) indices += f.size();
     out.reserve(64 + 40 * mesh.vertices.size() + 8 * mesh.faces.size() + 6 * indices + 40 * mesh.constrained_edges.size());
     out += "OFF\n";
-    append_number(out, mesh.vertices.size());
+    detail::append_number(out, mesh.vertices.size());
     out += ' ';
-    append_number(out, mesh.faces.size());
+    detail::append_number(out, mesh.faces.size());
     out += " 0\n";
     for (const Vec2& v : mesh.vertices) {
-        append_number(out, v.x);
+        detail::append_number(out, v.x);
         out += ' ';
-        append_number(out, v.y);
+        detail::append_number(out, v.y);
         out += " 0\n";
     }
     for (const auto& f : mesh.faces) {
-        append_number(out, f.size());
+        detail::append_number(out, f.size());
         for (std::uint32_t v : f) {
             out += ' ';
-            append_number(out, v);
+            detail::append_number(out, v);
         }
         out += '\n';
     }
     for (const auto& e : mesh.constrained_edges) {
         out += kConstrainedTag;
         out += ' ';
-        append_number(out, e.first);
+        detail::append_number(out, e.first);
         out += ' ';
-        append_number(out, e.second);
+        detail::append_number(out, e.second);
         out += '\n';
     }
     out += "# ccm polygon mesh: image pixels, x right, y down; faces with positive shoelace area\n";
