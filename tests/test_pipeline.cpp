@@ -3,9 +3,11 @@
 // SPDX-License-Identifier: MIT
 #include "catch2/catch.hpp"
 
+#include "ccm/detail/parallel.hpp"
 #include "ccm/io.hpp"
 #include "ccm/lsd.hpp"
 #include "ccm/pipeline.hpp"
+#include "cli/sanitized.hpp"
 #include "support/rng.hpp"
 #include "support/run_command.hpp"
 
@@ -17,6 +19,7 @@
 #include <filesystem>
 #include <sys/wait.h>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -361,6 +364,71 @@ TEST_CASE("ccm run: the same output bytes on 1, 2 and 3 threads (the overlay dra
     }
     std::system(("rm -rf '" + dir + "'").c_str());
 }
+
+// Where the system cannot start a thread, `ccm run` runs on the threads it has: LSD validates on
+// the calling thread, the overlay is drawn after the colours instead of beside them, and --jobs
+// runs the images one after the other, with the bytes of a run on one thread. (It used to end
+// with an uncaught std::system_error.) The limits that make every thread fail: glibc gives a
+// new thread a stack of the process's stack limit (RLIMIT_STACK, read when the process starts),
+// here 2 GB, more than the whole address space allowed (1 GB), while the main thread's stack
+// only grows as it is used. The probe below checks that premise in a process of its own.
+// Not in sanitizer builds (their runtimes reserve far more address space than the limit), not
+// without exceptions (there std::thread cannot report a thread that fails to start).
+#if defined(__cpp_exceptions) && !defined(CCM_SANITIZED) && defined(__linux__) && defined(__GLIBC__)
+TEST_CASE("probe: a thread starts except under the no-thread limits", "[pipeline][threads]") {
+    // CCM_NO_THREAD_LIMITS is set by the test below when it runs this one under the limits.
+    const bool limited = std::getenv("CCM_NO_THREAD_LIMITS") != nullptr;
+    std::thread thread;
+    CHECK(ccm::detail::try_start_thread(thread, [] {}) == !limited);
+    if (thread.joinable()) thread.join();
+}
+
+TEST_CASE("ccm run: where no thread can be started, the same bytes as on one thread", "[pipeline][threads]") {
+    using ccm_test::run_command;
+    using ccm_test::shell_quote;
+    const std::string limited = "ulimit -s 2000000 && ulimit -v 1000000 && exec ";
+    const auto under_limits = [&](const std::string& command) {
+        return run_command("sh -c " + shell_quote(limited + command), true);
+    };
+    // This test binary, on the probe alone.
+    const std::string tests = std::filesystem::read_symlink("/proc/self/exe").string();
+    REQUIRE(under_limits("env CCM_NO_THREAD_LIMITS=1 " + shell_quote(tests) +
+                         " 'probe: a thread starts except under the no-thread limits'")
+                .exit_code == 0);
+    const std::string dir = ccm_test::make_temp_dir("no_threads");
+    const std::string in = dir + "/in";
+    std::filesystem::create_directories(in);
+    std::filesystem::copy_file(std::string(CCM_SOURCE_DIR) + "/examples/data/camera.png", in + "/camera.png");
+    ccm::Image small = gray_image(70, 50, 30);
+    fill_rect(small, 10, 8, 50, 40, 210);
+    REQUIRE(ccm::write_image(small.view(), in + "/small.pgm").ok());
+    const std::string exe = shell_quote(CCM_EXE);
+    // One thread, as the yardstick; then two threads and two jobs where none starts: a directory
+    // (LSD's threads, --jobs) and a single photo (the overlay's thread).
+    REQUIRE(run_command(exe + " run " + shell_quote(in) + " -o " + shell_quote(dir + "/one") + " -Q --threads 1")
+                .exit_code == 0);
+    const auto many = under_limits(exe + " run " + shell_quote(in) + " -o " + shell_quote(dir + "/many") +
+                                   " -Q --threads 2 --jobs 2");
+    CHECK(many.exit_code == 0);
+    CHECK(many.output.empty());
+    const auto single = under_limits(exe + " run " + shell_quote(in + "/camera.png") + " -o " +
+                                     shell_quote(dir + "/single/camera") + " -Q --threads 2");
+    CHECK(single.exit_code == 0);
+    CHECK(single.output.empty());
+    for (const std::string out : {"many/camera", "many/small", "single/camera"}) {
+        const std::string stem = out.substr(out.find('/'));
+        for (const char* suffix : {".off", ".svg", ".png", "-overlay.png"}) {
+            INFO(out << suffix);
+            std::vector<std::uint8_t> expected, got;
+            REQUIRE(ccm::read_file(dir + "/one" + stem + suffix, expected).ok());
+            REQUIRE(ccm::read_file(dir + "/" + out + suffix, got).ok());
+            CHECK(expected.size() > 50);
+            CHECK(got == expected);
+        }
+    }
+    std::filesystem::remove_all(dir);
+}
+#endif
 
 TEST_CASE("ccm run DIR: --jobs keeps outputs and CSV order; --shard partitions the listing", "[pipeline]") {
     const std::string dir = ccm_test::make_temp_dir("jobs");

@@ -9,6 +9,7 @@
 #include "cli/run_curve.hpp"
 #include "cli/sanitized.hpp"
 
+#include "ccm/detail/parallel.hpp"
 #include "ccm/io.hpp"
 #include "ccm/mesh_io.hpp"
 #include "ccm/metrics.hpp"
@@ -489,9 +490,10 @@ public:
     OverlayBeside& operator=(const OverlayBeside&) = delete;
     ~OverlayBeside() { finish(); }
 
-    /// `img`, `mesh` and `cfg` must stay unchanged until finish().
-    void start(const std::string& prefix, const Image& img, const PolygonMesh& mesh, const RunConfig& cfg) {
-        thread_ = std::thread([this, prefix, &img, &mesh, &cfg] {
+    /// Starts the thread; false when the system cannot start one, and the overlay is then drawn
+    /// in order. `img`, `mesh` and `cfg` must stay unchanged until finish().
+    bool start(const std::string& prefix, const Image& img, const PolygonMesh& mesh, const RunConfig& cfg) {
+        return detail::try_start_thread(thread_, [this, prefix, &img, &mesh, &cfg] {
 #if defined(__cpp_exceptions)
             try {
                 status_ = write_overlay(prefix, img, mesh, cfg, 1);
@@ -691,7 +693,7 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
         f.objective = MergeObjective::faithful;
         st = run_pipeline(img.view(), f, faithful);
     }
-    const bool beside = st && overlay_beside(cfg, img);
+    bool beside = st && overlay_beside(cfg, img);
     // The colours are fitted below, on their own: after the memory the stages before left free
     // is given back (the coverage and the fit come next, the peak of a busy image), and beside the
     // overlay when it is drawn there. The same bits as in run_pipeline.
@@ -699,10 +701,8 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
     if (st) st = run_pipeline(img.view(), options, r);
     release_free_memory(cfg);
     OverlayBeside overlay;
-    if (st && beside) {
-        overlay.start(prefix, img, r.polygons, cfg);
-        options.threads = cfg.pipeline.threads - 1;  // one thread is the overlay's
-    }
+    beside = st && beside && overlay.start(prefix, img, r.polygons, cfg);
+    if (beside) options.threads = cfg.pipeline.threads - 1;  // one thread is the overlay's
     if (st && cfg.pipeline.fit_colors) st = fit_pipeline_colors(img.view(), options, r);
     SegmentationScores scores;
     const bool scored = !cfg.gt_path.empty();
@@ -826,9 +826,16 @@ int run_all(const std::vector<std::string>& files, const std::string& dir, const
             }
         }
     };
+    // The calling thread is one of the workers, so that the images are done even when the
+    // system cannot start another thread (detail::try_start_thread).
     std::vector<std::thread> workers;
     const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(jobs), files.size());
-    for (std::size_t t = 0; t < n; ++t) workers.emplace_back(work);
+    for (std::size_t t = 1; t < n; ++t) {
+        std::thread thread;
+        if (!detail::try_start_thread(thread, work)) break;
+        workers.push_back(std::move(thread));
+    }
+    work();
     for (std::thread& t : workers) t.join();
     progress.clear();
     return failed;

@@ -8,6 +8,7 @@
 #include "lsd/lsd_internal.hpp"
 
 #include "ccm/core.hpp"
+#include "ccm/detail/parallel.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -242,11 +243,16 @@ class ValidationThread {
 public:
     ValidationThread(const lsd::Field& f, const Thresholds& t, const LsdOptions& o, CandidateList& list,
                      Validated& out)
-        : f_(f), t_(t), o_(o), list_(list), out_(out), thread_([this] { run(); }) {}
+        : f_(f), t_(t), o_(o), list_(list), out_(out) {
+        detail::try_start_thread(thread_, [this] { run(); });  // last: once every member is constructed
+    }
     ValidationThread(const ValidationThread&) = delete;
     ValidationThread& operator=(const ValidationThread&) = delete;
     ~ValidationThread() { stop(); }  // also when the seed loop throws (std::bad_alloc)
 
+    /// Whether the thread is running: false when the system could not start one
+    /// (detail::try_start_thread), and the loop then validates every candidate itself.
+    bool started() const { return thread_.joinable(); }
     /// Candidates [0, count) are complete: the thread may validate them.
     void publish(std::size_t count) {
         published_.store(count);
@@ -319,7 +325,7 @@ private:
 #if defined(__cpp_exceptions)
     std::exception_ptr failure_;
 #endif
-    std::thread thread_;  // last: started once everything above is constructed
+    std::thread thread_;  // started by the constructor once everything above is constructed
 };
 
 // The seed list (Buffers::order, seed_runs) as plain pointers, so that the seed loop keeps them
@@ -376,6 +382,7 @@ Status search_seeds(const lsd::Field& f, const Thresholds& t, const LsdOptions& 
     std::vector<std::size_t> region_ends;
     std::unique_ptr<ValidationThread> validation;
     if (o.threads >= 2) validation.reset(new ValidationThread(f, t, o, candidates, validated));
+    if (validation && !validation->started()) validation.reset();  // validated here, as on one thread
     Region reg(ws.region);
     Rect rect;
     std::size_t oi = 0;

@@ -8,12 +8,15 @@
 // cannot change a bit of the result, for any number of threads.
 //
 // No global state: threads are started per call and joined before it returns (a stage runs
-// for milliseconds, starting a thread costs microseconds). Works with -fno-exceptions: nothing
-// here throws (if the system cannot start a thread, std::thread terminates the program, as
-// any other failed allocation would there). With exceptions, one that leaves fn on a worker
-// (std::bad_alloc: the library does not throw otherwise) would end the program on that thread;
-// it is kept instead, the other workers stop taking items, and it is rethrown on the calling
-// thread after the join, as if the items had run there.
+// for milliseconds, starting a thread costs microseconds). A thread the system cannot start (a
+// limit on threads, no address space left for its stack) is done without: the threads that did
+// start, the calling one among them, take every item, with the same result (try_start_thread).
+// Works with -fno-exceptions: nothing here throws (there std::thread cannot report a thread
+// that fails to start, and ends the program, as any failed allocation does there). With
+// exceptions, one that leaves fn on a worker (std::bad_alloc: the library does not throw
+// otherwise) would end the program on that thread; it is kept instead, the other workers stop
+// taking items, and it is rethrown on the calling thread after the join, as if the items had
+// run there.
 //
 // SPDX-License-Identifier: MIT
 #pragma once
@@ -22,10 +25,30 @@
 #include <atomic>
 #include <cstddef>
 #include <exception>
+#include <system_error>
+#include <utility>
 #include <thread>
 #include <vector>
 
 namespace ccm::detail {
+
+/// Starts `thread` running f; false, with `thread` left as it was, when the system cannot start
+/// one (std::thread reports it as std::system_error: a limit on threads, no room for a stack).
+/// The callers then do the work on the threads they have, with the same result. Built without
+/// exceptions std::thread cannot report it and ends the program instead.
+template <typename F>
+bool try_start_thread(std::thread& thread, F&& f) {
+#if defined(__cpp_exceptions)
+    try {
+        thread = std::thread(std::forward<F>(f));
+    } catch (const std::system_error&) {
+        return false;
+    }
+#else
+    thread = std::thread(std::forward<F>(f));
+#endif
+    return true;
+}
 
 /// Rows per band when a stage splits an image into row bands: fixed, so that the bands (and any
 /// per-band partial result) are the same for every thread count.
@@ -70,7 +93,11 @@ void parallel_for(int threads, std::size_t count, const Fn& fn) {
 #endif
     std::vector<std::thread> pool;
     pool.reserve(workers - 1);
-    for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work, t);
+    for (std::size_t t = 1; t < workers; ++t) {
+        std::thread thread;
+        if (!try_start_thread(thread, [&work, t] { work(t); })) break;  // the ones started do it all
+        pool.push_back(std::move(thread));
+    }
     work(0);
     for (std::thread& t : pool) t.join();
 #if defined(__cpp_exceptions)
