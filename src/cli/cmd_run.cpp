@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
@@ -480,9 +481,15 @@ bool overlay_beside(const RunConfig& cfg, const Image& img) {
            pixels <= kMaxBesideBytes / 3;
 }
 
-// write_overlay on a thread of its own (overlay_beside), on one thread. Joined by finish() or
-// else by the destructor, so that an exception on the calling thread (std::bad_alloc, caught by
-// run_one) never leaves a joinable std::thread behind.
+// write_overlay on a thread of its own (overlay_beside), on one thread. The thread is started
+// before the pipeline and waits until draw() hands it the mesh: where the other core has been
+// idle for a while, a thread just started first runs some milliseconds later (on the 2-core
+// machine 1.4 ms in the median, up to 4), a waiting thread that is woken within tens of
+// microseconds. Started at the end of the merge, the overlay began 2-3.5 ms late on a small
+// photo, where it is the longer of the two chains (docs/threads.md#the-overlay-beside-the-colours).
+// Joined by finish() or else by the destructor, so that an exception on the calling thread
+// (std::bad_alloc, caught by run_one) never leaves a joinable std::thread behind; without a
+// draw() the thread ends without drawing.
 class OverlayBeside {
 public:
     OverlayBeside() = default;
@@ -490,30 +497,56 @@ public:
     OverlayBeside& operator=(const OverlayBeside&) = delete;
     ~OverlayBeside() { finish(); }
 
-    /// Starts the thread; false when the system cannot start one, and the overlay is then drawn
-    /// in order. `img`, `mesh` and `cfg` must stay unchanged until finish().
-    bool start(const std::string& prefix, const Image& img, const PolygonMesh& mesh, const RunConfig& cfg) {
-        return detail::try_start_thread(thread_, [this, prefix, &img, &mesh, &cfg] {
+    /// Starts the thread, which waits for draw(); false when the system cannot start one, and
+    /// the overlay is then drawn in order. `img` and `cfg` must stay unchanged until finish().
+    bool start(const std::string& prefix, const Image& img, const RunConfig& cfg) {
+        return detail::try_start_thread(thread_, [this, prefix, &img, &cfg] {
+            const PolygonMesh* mesh = wait_for_mesh();
+            if (mesh == nullptr) return;  // finish() came first: nothing to draw
 #if defined(__cpp_exceptions)
             try {
-                status_ = write_overlay(prefix, img, mesh, cfg, 1);
+                status_ = write_overlay(prefix, img, *mesh, cfg, 1);
             } catch (const std::bad_alloc&) {  // would end the program on this thread
                 status_ = Status::error(StatusCode::limit_exceeded, "out of memory");
             }
 #else
-            status_ = write_overlay(prefix, img, mesh, cfg, 1);
+            status_ = write_overlay(prefix, img, *mesh, cfg, 1);
 #endif
         });
     }
-    /// Waits for the overlay; success when none was started.
+    /// The thread draws and writes the overlay of `mesh`, which must stay unchanged until
+    /// finish().
+    void draw(const PolygonMesh& mesh) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        mesh_ = &mesh;
+        handed_ = true;
+        handed_over_.notify_one();
+    }
+    /// Waits for the overlay; success when none was started or drawn.
     Status finish() {
-        if (thread_.joinable()) thread_.join();
+        if (!thread_.joinable()) return status_;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            handed_ = true;  // with no mesh when draw() never came: the thread just ends
+            handed_over_.notify_one();
+        }
+        thread_.join();
         return status_;
     }
 
 private:
-    std::thread thread_;
-    Status status_ = Status::success();
+    const PolygonMesh* wait_for_mesh() {
+        std::unique_lock<std::mutex> lock(mutex_);
+        handed_over_.wait(lock, [this] { return handed_; });
+        return mesh_;
+    }
+
+    std::mutex mutex_;
+    std::condition_variable handed_over_;
+    bool handed_ = false;                  // under mutex_: draw() or finish() has come
+    const PolygonMesh* mesh_ = nullptr;    // under mutex_: draw()'s mesh
+    std::thread thread_;                   // started by start(), once everything above is constructed
+    Status status_ = Status::success();    // the thread's until the join
 };
 
 // printf into a string (the report of an image is printed as one piece, in order, also with
@@ -693,16 +726,20 @@ Outcome run_image(const std::string& path, const std::string& prefix, const RunC
         f.objective = MergeObjective::faithful;
         st = run_pipeline(img.view(), f, faithful);
     }
-    bool beside = st && overlay_beside(cfg, img);
+    // The overlay's thread, when it draws beside the colours: started now, it waits, using no
+    // core, until draw() hands it the mesh (OverlayBeside).
+    OverlayBeside overlay;
+    const bool beside = st && overlay_beside(cfg, img) && overlay.start(prefix, img, cfg);
     // The colours are fitted below, on their own: after the memory the stages before left free
     // is given back (the coverage and the fit come next, the peak of a busy image), and beside the
     // overlay when it is drawn there. The same bits as in run_pipeline.
     options.fit_colors = false;
     if (st) st = run_pipeline(img.view(), options, r);
     release_free_memory(cfg);
-    OverlayBeside overlay;
-    beside = st && beside && overlay.start(prefix, img, r.polygons, cfg);
-    if (beside) options.threads = cfg.pipeline.threads - 1;  // one thread is the overlay's
+    if (st && beside) {
+        overlay.draw(r.polygons);
+        options.threads = cfg.pipeline.threads - 1;  // one thread is the overlay's
+    }
     if (st && cfg.pipeline.fit_colors) st = fit_pipeline_colors(img.view(), options, r);
     SegmentationScores scores;
     const bool scored = !cfg.gt_path.empty();
