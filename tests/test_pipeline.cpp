@@ -373,9 +373,12 @@ TEST_CASE("ccm run: the same output bytes on 1, 2 and 3 threads (the overlay dra
 // here 2 GB, more than the whole address space allowed (1 GB), while the main thread's stack
 // only grows as it is used. The probe below checks that premise in a process of its own.
 // Not in sanitizer builds (their runtimes reserve far more address space than the limit), not
-// without exceptions (there std::thread cannot report a thread that fails to start).
+// without exceptions (there std::thread cannot report a thread that fails to start). Tagged
+// [cli], not [pipeline]: these test the process under the system's limits, which an emulator
+// does not reproduce (qemu-user, where .ci/fp-portability runs [pipeline], maps address space
+// of its own and runs the binaries through a wrapper).
 #if defined(__cpp_exceptions) && !defined(CCM_SANITIZED) && defined(__linux__) && defined(__GLIBC__)
-TEST_CASE("probe: a thread starts except under the no-thread limits", "[pipeline][threads]") {
+TEST_CASE("probe: a thread starts except under the no-thread limits", "[cli][threads]") {
     // CCM_NO_THREAD_LIMITS is set by the test below when it runs this one under the limits.
     const bool limited = std::getenv("CCM_NO_THREAD_LIMITS") != nullptr;
     std::thread thread;
@@ -383,7 +386,7 @@ TEST_CASE("probe: a thread starts except under the no-thread limits", "[pipeline
     if (thread.joinable()) thread.join();
 }
 
-TEST_CASE("ccm run: where no thread can be started, the same bytes as on one thread", "[pipeline][threads]") {
+TEST_CASE("ccm run: where no thread can be started, the same bytes as on one thread", "[cli][threads]") {
     using ccm_test::run_command;
     using ccm_test::shell_quote;
     const std::string limited = "ulimit -s 2000000 && ulimit -v 1000000 && exec ";
@@ -434,7 +437,7 @@ TEST_CASE("ccm run: where no thread can be started, the same bytes as on one thr
 // to start to plenty, so that somewhere on the way the overlay's thread starts and the run
 // fails after it, a thread fails to start, or an allocation fails on a worker. (Between about
 // 12 and 20 MB the threads failed to start and the run ended with an uncaught std::system_error.)
-TEST_CASE("ccm run: under every address-space limit, all outputs or a clean out of memory", "[pipeline][threads]") {
+TEST_CASE("ccm run: under every address-space limit, all outputs or a clean out of memory", "[cli][threads]") {
     using ccm_test::run_command;
     using ccm_test::shell_quote;
     const std::string dir = ccm_test::make_temp_dir("limits");
