@@ -435,15 +435,17 @@ TEST_CASE("ccm run: where no thread can be started, the same bytes as on one thr
 // Under any limit on its address space, `ccm run` on two threads writes every output, or fails
 // with exit code 1 and "out of memory"; it never ends otherwise. The limits go from too little
 // to start to plenty, so that somewhere on the way the overlay's thread starts and the run
-// fails after it, a thread fails to start, or an allocation fails on a worker. (Between about
-// 12 and 20 MB the threads failed to start and the run ended with an uncaught std::system_error.)
+// fails after it, a thread fails to start, or an allocation fails on a worker. (On the 2-core
+// machine, between about 12 and 20 MB the threads failed to start and the run used to end with
+// an uncaught std::system_error.)
 TEST_CASE("ccm run: under every address-space limit, all outputs or a clean out of memory", "[cli][threads]") {
     using ccm_test::run_command;
     using ccm_test::shell_quote;
     const std::string dir = ccm_test::make_temp_dir("limits");
     // 1100 x 1000: small enough for the overlay to be drawn beside the colours.
     ccm::Image img = gray_image(1100, 1000, 40);
-    for (int k = 0; k < 12; ++k) fill_rect(img, 60 + 80 * k, 50 + 70 * k, 300 + 60 * k, 260 + 55 * k, static_cast<std::uint8_t>(90 + 13 * k));
+    for (int k = 0; k < 12; ++k)
+        fill_rect(img, 60 + 80 * k, 50 + 70 * k, 300 + 60 * k, 260 + 55 * k, static_cast<std::uint8_t>(90 + 13 * k));
     REQUIRE(ccm::write_image(img.view(), dir + "/in.pgm").ok());
     const char* const suffixes[5] = {".off", ".json", ".svg", ".png", "-overlay.png"};
     int completed = 0, out_of_memory = 0;
