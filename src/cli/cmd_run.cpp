@@ -864,14 +864,9 @@ int run_all(const std::vector<std::string>& files, const std::string& dir, const
         }
     };
     // The calling thread is one of the workers, so that the images are done even when the
-    // system cannot start another thread (detail::try_start_thread).
-    std::vector<std::thread> workers;
+    // system cannot start another thread (detail::start_workers).
     const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(jobs), files.size());
-    for (std::size_t t = 1; t < n; ++t) {
-        std::thread thread;
-        if (!detail::try_start_thread(thread, work)) break;
-        workers.push_back(std::move(thread));
-    }
+    std::vector<std::thread> workers = detail::start_workers(n, [&work](std::size_t) { work(); });
     work();
     for (std::thread& t : workers) t.join();
     progress.clear();

@@ -10,7 +10,7 @@
 // No global state: threads are started per call and joined before it returns (a stage runs
 // for milliseconds, starting a thread costs microseconds). A thread the system cannot start (a
 // limit on threads, no address space left for its stack) is done without: the threads that did
-// start, the calling one among them, take every item, with the same result (try_start_thread).
+// start, the calling one among them, take every item, with the same result (start_workers).
 // Works with -fno-exceptions: nothing here throws (there std::thread cannot report a thread
 // that fails to start, and ends the program, as any failed allocation does there). With
 // exceptions, one that leaves fn on a worker (std::bad_alloc: the library does not throw
@@ -48,6 +48,22 @@ bool try_start_thread(std::thread& thread, F&& f) {
     thread = std::thread(std::forward<F>(f));
 #endif
     return true;
+}
+
+/// Starts fn(t) for t = 1 .. count - 1, each on a thread of its own, until the system cannot start
+/// one (try_start_thread); returns the threads started, for the caller to join. The caller is
+/// worker 0 and takes, with the workers that started, the work of the ones that did not. fn is
+/// copied into every thread.
+template <typename Fn>
+std::vector<std::thread> start_workers(std::size_t count, const Fn& fn) {
+    std::vector<std::thread> started;
+    started.reserve(count > 1 ? count - 1 : 0);
+    for (std::size_t t = 1; t < count; ++t) {
+        std::thread thread;
+        if (!try_start_thread(thread, [fn, t] { fn(t); })) break;
+        started.push_back(std::move(thread));
+    }
+    return started;
 }
 
 /// Rows per band when a stage splits an image into row bands: fixed, so that the bands (and any
@@ -91,13 +107,7 @@ void parallel_for(int threads, std::size_t count, const Fn& fn) {
         for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1)) fn(i, worker);
     };
 #endif
-    std::vector<std::thread> pool;
-    pool.reserve(workers - 1);
-    for (std::size_t t = 1; t < workers; ++t) {
-        std::thread thread;
-        if (!try_start_thread(thread, [&work, t] { work(t); })) break;  // the ones started do it all
-        pool.push_back(std::move(thread));
-    }
+    std::vector<std::thread> pool = start_workers(workers, work);  // the ones started take every item
     work(0);
     for (std::thread& t : pool) t.join();
 #if defined(__cpp_exceptions)
