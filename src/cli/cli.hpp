@@ -50,6 +50,10 @@ bool parse_double(const char* text, double& out);
 bool parse_int(const char* text, std::int64_t& out);
 /// The default of --threads: every core the system reports (at least 1).
 int default_threads();
+/// Has glibc's malloc keep the blocks of under 4 MiB it frees, for the next stage to reuse
+/// (large_pages.cpp, docs/threads.md#memory-and-page-faults); called once, before a command
+/// runs. Elsewhere (another C library, sanitizer builds) it does nothing.
+void keep_freed_blocks_for_reuse();
 
 /// Reads a file, or standard input when `path` is "-".
 Status read_input(const std::string& path, std::vector<std::uint8_t>& bytes);

@@ -1,5 +1,6 @@
 // cli/large_pages.cpp — the `ccm` program's global operator new: fresh memory is mapped in large
-// pieces (docs/threads.md#memory-and-page-faults).
+// pieces (docs/threads.md#memory-and-page-faults); and the malloc thresholds that keep freed
+// blocks for reuse (keep_freed_blocks_for_reuse).
 //
 // Why: a run touches tens of megabytes of fresh memory once (LSD's scaled image and seed list,
 // the coverage's lists, the pictures), and on Linux each 4 KiB page costs a fault
@@ -22,9 +23,34 @@
 // SPDX-License-Identifier: MIT
 #include "ccm/detail/fp_contract_off.hpp"  // first of all: no FMA contraction, see there
 
+#include "cli/cli.hpp"
 #include "cli/sanitized.hpp"
 
 #include <cstddef>
+
+#if defined(__GLIBC__) && !defined(CCM_SANITIZED)
+#include <malloc.h>
+#endif
+
+// glibc maps a block of its mmap threshold or more on its own and unmaps it when it is freed,
+// and gives the top of the heap back beyond its trim threshold: the pages go back to the system,
+// and the next stage faults fresh ones in. Its first threshold is 128 KiB, raised to the size of
+// the largest mapped block freed so far (and the trim threshold to twice that): so the first
+// large blocks of a run, LSD's, were mapped and unmapped, and the triangulation and the merge
+// after it faulted in about 290 fresh pages on brick (512 x 512), 6 with the fixed thresholds
+// here. Every block under 4 MiB now comes from the heap and stays there when freed (the trim
+// threshold, 8 MiB, is where release_free_memory in cmd_run.cpp trims too): brick's whole run
+// faults 1,441 pages instead of 1,607, and peaks at 8.5 MB instead of 7.9. A larger block keeps
+// a mapping of its own, so that its pages go back as soon as it is freed: with 32 MiB, the
+// colour JPEG of eveningglow peaked at 54.8 MB instead of 40.9 (stb_image's buffers stayed in
+// the heap); with 4 MiB at 42.3, and the 8192 x 8192 photo at 441.7 MB instead of 438.4.
+void ccm::cli::keep_freed_blocks_for_reuse() {
+#if defined(__GLIBC__) && !defined(CCM_SANITIZED)
+    constexpr int kKeptBelow = 4 << 20;
+    mallopt(M_MMAP_THRESHOLD, kKeptBelow);
+    mallopt(M_TRIM_THRESHOLD, 2 * kKeptBelow);
+#endif
+}
 
 #if defined(__linux__) && !defined(CCM_SANITIZED)
 
@@ -76,9 +102,10 @@ void populate(std::uintptr_t begin, std::uintptr_t end) {
     if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, kPopulateWrite);
 }
 
-// Blocks from this size on are populated when they are handed out: glibc maps them on their own
-// (its first mmap threshold), so their pages are fresh, unless its threshold has grown since and
-// they come from the heap, where populating pages already there costs only the call.
+// Blocks from this size on are populated when they are handed out: from 4 MiB on glibc maps them
+// on their own (keep_freed_blocks_for_reuse), so their pages are fresh; a smaller one comes from
+// the heap, where some of its pages may be fresh too (given back by a trim), and populating the
+// pages already there costs only the call.
 constexpr std::size_t kFreshBlock = std::size_t{128} << 10;
 
 // The end of the heap when it was last looked at.

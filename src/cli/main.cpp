@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
             return ccm::cli::usage_error("", std::string("unknown option '") + first + "'");
         return ccm::cli::usage_error("", std::string("unknown command '") + first + "'");
     }
+    ccm::cli::keep_freed_blocks_for_reuse();
 #if defined(__cpp_exceptions)
     // Out of memory in any command: a message and the failure code instead of an abort.
     // (`ccm run` catches it per image first, so the other images of a directory still run.)
