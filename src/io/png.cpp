@@ -519,6 +519,9 @@ Status write_png_rows(std::int32_t width, std::int32_t height, std::int32_t chan
     shape.type = SampleType::u8;
     shape.stride_bytes = static_cast<std::ptrdiff_t>(row_bytes);
     auto made_rows = [&](std::size_t y0, std::size_t y1, PngBandScratch& sc, ImageView& band) {
+        // Room for a row more than the first band asks for: the later bands come with the row
+        // above them, and growing the buffer then would take fresh pages for all of it.
+        if (sc.rows.capacity() < (y1 - y0) * row_bytes) sc.rows.reserve((y1 - y0 + 1) * row_bytes);
         sc.rows.resize((y1 - y0) * row_bytes);
         band = shape;
         band.data = sc.rows.data();
