@@ -300,29 +300,35 @@ TEST_CASE("parallel: the error objective's meshes are the same for 1, 2, 3 and 7
     }
 }
 
-// Strokes in random places over a tall image (many row bands): short and long ones, across the
-// band boundaries, partly or wholly outside the image, one with a point too far away to draw,
-// and constrained edges drawn over the others, half transparent so that the order of the
+// `count` strokes in random places over a w x h image: short and long ones, across the band
+// boundaries, partly or wholly outside the image, one with a point too far away to draw, and
+// every fourth a constrained edge, drawn over the others.
+ccm::PolygonMesh random_strokes(ccm::testing::SplitMix64& rng, int w, int h, int count) {
+    ccm::PolygonMesh mesh;
+    for (int i = 0; i < count; ++i) {
+        const ccm::Vec2 a{rng.uniform(-20, w + 20), rng.uniform(-20, h + 20)};
+        const double len = i % 10 == 0 ? rng.uniform(100, 500) : rng.uniform(0, 12);
+        const double angle = rng.uniform(0, 6.283185307179586);
+        const ccm::Vec2 b{a.x + len * std::cos(angle), a.y + len * std::sin(angle)};
+        const std::uint32_t k = static_cast<std::uint32_t>(mesh.vertices.size());
+        mesh.vertices.push_back(a);
+        mesh.vertices.push_back(b);
+        mesh.faces.push_back({k, k + 1});  // a two-point face: one edge
+        if (i % 4 == 0) mesh.constrained_edges.push_back({k, k + 1});
+    }
+    mesh.vertices.push_back({1e12, 5});
+    mesh.faces.push_back({0, static_cast<std::uint32_t>(mesh.vertices.size() - 1)});
+    return mesh;
+}
+
+// Random strokes over a tall image (many row bands), half transparent so that the order of the
 // blends shows in the bytes.
 TEST_CASE("parallel: the overlay is the same for 1, 2, 3 and 7 threads", "[threads][render]") {
     ccm::testing::SplitMix64 rng{20261222};
     for (int channels : {1, 3}) {
         const int w = channels == 1 ? 61 : 200, h = channels == 1 ? 403 : 300;
         const ccm::Image photo = random_picture(rng, w, h, channels);
-        ccm::PolygonMesh mesh;
-        for (int i = 0; i < 600; ++i) {
-            const ccm::Vec2 a{rng.uniform(-20, w + 20), rng.uniform(-20, h + 20)};
-            const double len = i % 10 == 0 ? rng.uniform(100, 500) : rng.uniform(0, 12);
-            const double angle = rng.uniform(0, 6.283185307179586);
-            const ccm::Vec2 b{a.x + len * std::cos(angle), a.y + len * std::sin(angle)};
-            const std::uint32_t k = static_cast<std::uint32_t>(mesh.vertices.size());
-            mesh.vertices.push_back(a);
-            mesh.vertices.push_back(b);
-            mesh.faces.push_back({k, k + 1});  // a two-point face: one edge
-            if (i % 4 == 0) mesh.constrained_edges.push_back({k, k + 1});
-        }
-        mesh.vertices.push_back({1e12, 5});
-        mesh.faces.push_back({0, static_cast<std::uint32_t>(mesh.vertices.size() - 1)});
+        const ccm::PolygonMesh mesh = random_strokes(rng, w, h, 600);
         for (double width : {1.0, 3.5}) {
             ccm::OverlayOptions options;
             options.line_width_px = width;
@@ -342,6 +348,62 @@ TEST_CASE("parallel: the overlay is the same for 1, 2, 3 and 7 threads", "[threa
             CHECK(first.bytes != photo_as_rgb(photo));  // something was drawn
         }
     }
+}
+
+// write_overlay_png draws the rows of each PNG band as the encoder asks for them (the row above a
+// band a second time), on the encoder's threads: the file must be write_image's of
+// render_overlay's picture, byte for byte. Gray 61 x 2900 is three bands of the RGB overlay,
+// colour 700 x 500 five; the 16-bit photo goes through the 8-bit conversion first.
+TEST_CASE("parallel: write_overlay_png writes render_overlay's picture on 1, 2, 3 and 7 threads",
+          "[threads][render][png]") {
+    ccm::testing::SplitMix64 rng{20261225};
+    const std::string dir = std::filesystem::temp_directory_path().string();
+    const std::string whole = dir + "/ccm_overlay_whole.png", streamed = dir + "/ccm_overlay_streamed.png";
+    const int sizes[][3] = {{61, 2900, 1}, {700, 500, 3}, {45, 31, 1}};
+    for (const auto& size : sizes) {
+        const int w = size[0], h = size[1], channels = size[2];
+        ccm::Image photo = random_picture(rng, w, h, channels);
+        if (w == 45) {  // 16-bit samples
+            ccm::Image wide;
+            REQUIRE(wide.resize(w, h, channels, ccm::SampleType::u16).ok());
+            for (std::size_t i = 0; i < photo.bytes.size(); ++i) {
+                const std::uint16_t v = static_cast<std::uint16_t>(photo.bytes[i] * 257 + (i % 7));
+                std::memcpy(wide.bytes.data() + 2 * i, &v, 2);
+            }
+            photo = std::move(wide);
+        }
+        const ccm::PolygonMesh mesh = random_strokes(rng, w, h, 900);
+        ccm::OverlayOptions options;
+        options.line_width_px = 2.5;
+        options.opacity = 0.6;
+        ccm::Image picture;
+        REQUIRE(ccm::render_overlay(photo.view(), mesh, options, picture).ok());
+        REQUIRE(ccm::write_image(picture.view(), whole).ok());
+        std::vector<std::uint8_t> expected;
+        REQUIRE(ccm::read_file(whole, expected).ok());
+        REQUIRE(expected.size() > 1000);
+        for (int threads : kThreadCounts) {
+            ccm::PngOptions png;
+            png.threads = threads;
+            REQUIRE(ccm::write_overlay_png(photo.view(), mesh, options, streamed, png).ok());
+            std::vector<std::uint8_t> bytes;
+            REQUIRE(ccm::read_file(streamed, bytes).ok());
+            INFO(w << "x" << h << ", " << channels << " channels, " << threads << " threads");
+            CHECK(bytes == expected);
+        }
+    }
+    // Refused options and meshes fail before the file is opened: none is left behind.
+    std::filesystem::remove(streamed);
+    const ccm::Image photo = random_picture(rng, 40, 30, 1);
+    ccm::OverlayOptions transparent;
+    transparent.opacity = 2;
+    CHECK(ccm::write_overlay_png(photo.view(), random_strokes(rng, 40, 30, 10), transparent, streamed, {}).code ==
+          ccm::StatusCode::invalid_argument);
+    ccm::PolygonMesh broken = random_strokes(rng, 40, 30, 10);
+    broken.faces.push_back({0, 99999});
+    CHECK(ccm::write_overlay_png(photo.view(), broken, {}, streamed, {}).code == ccm::StatusCode::invalid_argument);
+    CHECK(!std::filesystem::exists(streamed));
+    std::filesystem::remove(whole);
 }
 
 TEST_CASE("parallel: a thread count below 1 is refused", "[threads]") {

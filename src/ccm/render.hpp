@@ -96,6 +96,14 @@ struct OverlayOptions {
 Status render_overlay(const ImageView& photo, const PolygonMesh& mesh, const OverlayOptions& options,
                       Image& out);
 
+/// render_overlay's picture written as a PNG file, its rows drawn band by band as the encoder
+/// takes them (write_png_rows, io.hpp, on png.threads threads; options.threads is
+/// render_overlay's own and not used here): the bytes of write_image on render_overlay's image,
+/// which is never held (3 bytes per pixel: 12 MB for a 4 MP photo). Errors: render_overlay's,
+/// before the file is opened, then write_png_rows's.
+Status write_overlay_png(const ImageView& photo, const PolygonMesh& mesh, const OverlayOptions& options,
+                         const std::string& path, const PngOptions& png);
+
 /// Label of every pixel (row-major): the face with the largest area in it, ties to the lower
 /// index; kNoIndex for a pixel no face covers.
 Status compute_labels(const Coverage& coverage, std::vector<std::uint32_t>& labels);

@@ -278,12 +278,9 @@ Status write_renders(const EvalArgs& a, const PolygonMesh& mesh, const Image& ph
     if (!st) return st;
     st = write_file(a.prefix + ".svg", svg);
     if (!st) return st;
-    Image overlay;
     OverlayOptions oopt;
     oopt.line_width_px = a.line_width;
-    st = render_overlay(photo.view(), mesh, oopt, overlay);
-    if (!st) return st;
-    return write_image(overlay.view(), a.prefix + "-overlay.png");
+    return write_overlay_png(photo.view(), mesh, oopt, a.prefix + "-overlay.png", PngOptions{});
 }
 
 // PREFIX-labels.png and PREFIX-labels.csv: the face covering most of each pixel.

@@ -438,16 +438,12 @@ Status write_mesh_and_colours(const std::string& prefix, const std::string& path
     return write_file(prefix + ".svg", text);
 }
 
-// PREFIX-overlay.png: the mesh over the photo (with pictures only; the callers decide). Needs the
-// mesh alone.
+// PREFIX-overlay.png: the mesh over the photo (with pictures only; the callers decide), drawn
+// band by band as its PNG is encoded, the picture never held whole. Needs the mesh alone.
 Status write_overlay(const std::string& prefix, const Image& img, const PolygonMesh& mesh, const RunConfig& cfg,
                      int threads) {
-    Image overlay;
-    OverlayOptions oopt;
-    oopt.threads = threads;
-    Status st = render_overlay(img.view(), mesh, oopt, overlay);
-    if (!st) return st;
-    return write_image(overlay.view(), prefix + "-overlay.png", PngOptions{cfg.png_level, threads});
+    return write_overlay_png(img.view(), mesh, OverlayOptions{}, prefix + "-overlay.png",
+                             PngOptions{cfg.png_level, threads});
 }
 
 // Writes every output of a run, one after the other, on cfg.pipeline.threads threads. The
@@ -470,15 +466,17 @@ Status write_outputs(const std::string& prefix, const std::string& path, const I
 // other, and on a small photo each keeps about one core busy (their parallel parts are short),
 // so side by side they finish sooner; every output has the same bytes
 // (docs/threads.md#the-overlay-beside-the-colours). Only with pictures, at least two threads and
-// one mesh (no curve, one objective), and only when the overlay (3 bytes per pixel for the RGB
-// picture; its PNG goes to the file as it is made), held at the same time as the coverage, adds
-// at most kMaxBesideBytes to the peak memory: a larger photo keeps the order one after the
-// other, in which the coverage is released before the overlay is drawn.
+// one mesh (no curve, one objective), and only up to kMaxBesidePixels: the overlay is never held
+// (write_overlay_png), but its PNG encoder's buffers and the overlay thread's heap are, beside the
+// coverage, where the run peaks; on a busy 4 MP photo that took 2.7-3.8 MB more (graffiti's
+// colour tiles 46.3 -> 50.2 thousand KiB, over the 12 bytes per pixel of the goal) for 8-12 %
+// of the time, so a larger photo keeps the order one after the other, in which the coverage is
+// released before the overlay is drawn.
 bool overlay_beside(const RunConfig& cfg, const Image& img) {
-    constexpr std::size_t kMaxBesideBytes = std::size_t{8} << 20;
+    constexpr std::size_t kMaxBesidePixels = (std::size_t{8} << 20) / 3;  // about 2.8 megapixels
     const std::size_t pixels = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
     return cfg.images && cfg.pipeline.threads >= 2 && cfg.pipeline.face_counts.empty() && !cfg.both_objectives &&
-           pixels <= kMaxBesideBytes / 3;
+           pixels <= kMaxBesidePixels;
 }
 
 // write_overlay on a thread of its own (overlay_beside), on one thread. The thread is started

@@ -1,6 +1,7 @@
-// render/overlay.cpp — the mesh edges drawn over the photo (render.hpp, render_overlay): each edge
-// is a rectangle of the line width with square caps whose exact pixel coverage
-// (polygon_pixel_areas, coverage.hpp) is the alpha of the blend, i.e. box-filter anti-aliasing.
+// render/overlay.cpp — the mesh edges drawn over the photo (render.hpp, render_overlay, and
+// write_overlay_png, which draws it band by band into its PNG): each edge is a rectangle of the
+// line width with square caps whose exact pixel coverage (polygon_pixel_areas, coverage.hpp) is
+// the alpha of the blend, i.e. box-filter anti-aliasing.
 // Written for ccm.
 //
 // SPDX-License-Identifier: MIT
@@ -9,6 +10,7 @@
 #include "ccm/render.hpp"
 
 #include "ccm/detail/parallel.hpp"
+#include "ccm/io.hpp"
 #include "render/to_byte.hpp"
 
 #include <algorithm>
@@ -56,32 +58,68 @@ Stroke make_stroke(Vec2 a, Vec2 b, double half_width, Rgb8 colour, std::int32_t 
     return s;
 }
 
-// Blends the stroke into the pixels p0 .. p1-1 of `out` (whole rows), with alpha = opacity times
-// the exact area of the rectangle in the pixel. A rectangle polygon_pixel_areas refuses (points
-// absurdly far away) draws nothing.
-void draw_stroke(const Stroke& s, double opacity, std::size_t p0, std::size_t p1, Image& out,
-                 PixelAreaWorkspace& workspace, std::vector<PixelArea>& areas) {
+// Rows per bucket of the strokes (OverlayPlan): a band of rows draws the strokes of the buckets
+// it meets. Each band draws, in the drawing order, every stroke whose rows meet it, and blends
+// only its own rows: every pixel then sees the same strokes in the same order with the same
+// areas as when one thread draws the whole image as one band, so the bytes depend neither on
+// the bands (render_overlay's of kBucketRows rows, the PNG encoder's of write_overlay_png) nor
+// on the thread count. A stroke that crosses into the next band is rasterised once more there:
+// with 128 rows, 7 % of aloe's strokes are.
+constexpr std::int32_t kBucketRows = 128;
+
+// What render_overlay and write_overlay_png draw: the 8-bit photo, the strokes in drawing order
+// (the other edges, then the constrained ones over them) and, for each bucket of kBucketRows
+// rows, the strokes whose rows meet it: in_bucket[bucket_start[k] .. bucket_start[k + 1]), in
+// drawing order. Made in place by plan_overlay (`photo` may view `converted`).
+struct OverlayPlan {
+    Image converted;  // the photo as 8 bits, for 16-bit and float samples only
+    ImageView photo;  // the 8-bit photo: the input's view or `converted`'s
+    double opacity = 1;
+    std::vector<Stroke> strokes;
+    std::vector<std::size_t> bucket_start;
+    std::vector<std::uint32_t> in_bucket;
+};
+
+// A drawing thread's buffers, on cache lines of their own: `areas` grows by a push_back per
+// pixel, and two workers' vectors side by side in one line made 2 threads 1.3x as fast as one
+// instead of 1.6x (false sharing).
+struct alignas(64) DrawScratch {
+    PixelAreaWorkspace workspace;
+    std::vector<PixelArea> areas;
+    std::vector<std::uint32_t> strokes;  // the strokes of a band that spans several buckets
+};
+
+// Blends the stroke into rows y0 .. y1-1 of the picture, held at `rows` (3 bytes a pixel,
+// tightly packed), with alpha = opacity times the exact area of the rectangle in the pixel. A
+// rectangle polygon_pixel_areas refuses (points absurdly far away) draws nothing.
+void draw_stroke(const Stroke& s, const OverlayPlan& plan, std::size_t y0, std::size_t y1, std::uint8_t* rows,
+                 DrawScratch& scratch) {
+    const std::size_t w = static_cast<std::size_t>(plan.photo.width);
+    const std::size_t p0 = y0 * w, p1 = y1 * w;
+    std::vector<PixelArea>& areas = scratch.areas;
     areas.clear();
-    if (!polygon_pixel_areas(s.rect.data(), s.rect.size(), out.width, out.height, workspace, areas).ok()) return;
-    std::uint8_t* px = out.u8_data();
+    if (!polygon_pixel_areas(s.rect.data(), s.rect.size(), plan.photo.width, plan.photo.height, scratch.workspace,
+                             areas)
+             .ok())
+        return;
     const double rgb[3] = {static_cast<double>(s.colour.r), static_cast<double>(s.colour.g),
                            static_cast<double>(s.colour.b)};
     for (const PixelArea& pa : areas) {
         if (pa.pixel < p0 || pa.pixel >= p1) continue;
-        const double alpha = opacity * std::min(1.0, std::fabs(pa.area));
-        std::uint8_t* q = px + static_cast<std::size_t>(pa.pixel) * 3;
+        const double alpha = plan.opacity * std::min(1.0, std::fabs(pa.area));
+        std::uint8_t* q = rows + (static_cast<std::size_t>(pa.pixel) - p0) * 3;
         for (int c = 0; c < 3; ++c)
             q[c] = render_detail::to_byte(q[c] * (1.0 - alpha) + rgb[c] * alpha);
     }
 }
 
-// Rows y0 .. y1-1 of the 8-bit photo `src` into the RGB canvas (gray repeated in the three
+// Rows y0 .. y1-1 of the 8-bit photo `src` as RGB at `rows` (gray repeated in the three
 // channels).
-void copy_rows_as_rgb(const ImageView& src, std::size_t y0, std::size_t y1, Image& canvas) {
+void copy_rows_as_rgb(const ImageView& src, std::size_t y0, std::size_t y1, std::uint8_t* rows) {
     const std::size_t nc = static_cast<std::size_t>(src.channels);
+    std::uint8_t* dst = rows;
     for (std::size_t y = y0; y < y1; ++y) {
         const std::uint8_t* row = src.row(static_cast<std::int32_t>(y));
-        std::uint8_t* dst = canvas.u8_data() + y * static_cast<std::size_t>(canvas.width) * 3;
         for (std::int32_t x = 0; x < src.width; ++x, dst += 3) {
             const std::uint8_t* s = row + static_cast<std::size_t>(x) * nc;
             if (nc >= 3) {
@@ -93,48 +131,25 @@ void copy_rows_as_rgb(const ImageView& src, std::size_t y0, std::size_t y1, Imag
     }
 }
 
-// Rows per band when several threads draw. Each band draws, in the drawing order, every stroke
-// whose rows meet it, and blends only its own rows: every pixel then sees the same strokes in
-// the same order with the same areas as when one thread draws the whole image as one band, so
-// the bytes do not depend on the bands or the thread count. A stroke that crosses into the next
-// band is rasterised once more there: with 128 rows, 7 % of aloe's strokes are.
-constexpr std::int32_t kBandRows = 128;
-
-// The 8-bit photo `src` as RGB into `canvas` (its size, 3 channels) with the strokes drawn over
-// it in order, on up to `threads` threads: each band copies its rows of the photo, then draws.
-void draw_over_photo(const ImageView& src, const std::vector<Stroke>& strokes, double opacity, int threads,
-                     Image& canvas) {
-    const std::int32_t band_rows = threads > 1 ? kBandRows : canvas.height;
-    const std::size_t bands = static_cast<std::size_t>((canvas.height + band_rows - 1) / band_rows);
-    // The strokes of each band, in drawing order (a counting sort by band, stable).
-    std::vector<std::size_t> start(bands + 1, 0);
-    for (const Stroke& s : strokes)
-        if (s.first_row <= s.last_row)
-            for (std::int32_t b = s.first_row / band_rows; b <= s.last_row / band_rows; ++b) ++start[b + 1];
-    for (std::size_t b = 0; b < bands; ++b) start[b + 1] += start[b];
-    std::vector<std::uint32_t> in_band(start.back());
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < strokes.size(); ++i)
-        if (strokes[i].first_row <= strokes[i].last_row)
-            for (std::int32_t b = strokes[i].first_row / band_rows; b <= strokes[i].last_row / band_rows; ++b)
-                in_band[fill[b]++] = static_cast<std::uint32_t>(i);
-    // A worker's buffers, each on cache lines of its own: `areas` grows by a push_back per
-    // pixel, and two workers' vectors side by side in one line made 2 threads 1.3x as fast as
-    // one instead of 1.6x (false sharing).
-    struct alignas(64) Scratch {
-        PixelAreaWorkspace workspace;
-        std::vector<PixelArea> areas;
-    };
-    std::vector<Scratch> scratch(detail::worker_count(threads, bands));
-    const std::size_t w = static_cast<std::size_t>(canvas.width);
-    detail::parallel_for(threads, bands, [&](std::size_t b, std::size_t worker) {
-        const std::size_t y0 = b * static_cast<std::size_t>(band_rows);
-        const std::size_t y1 = std::min(y0 + static_cast<std::size_t>(band_rows), static_cast<std::size_t>(canvas.height));
-        copy_rows_as_rgb(src, y0, y1, canvas);
-        for (std::size_t k = start[b]; k < start[b + 1]; ++k)
-            draw_stroke(strokes[in_band[k]], opacity, y0 * w, y1 * w, canvas, scratch[worker].workspace,
-                        scratch[worker].areas);
-    });
+// Rows y0 .. y1-1 of the overlay at `rows` (3 bytes a pixel, tightly packed): the photo's rows,
+// then every stroke that meets them, in drawing order.
+void draw_rows(const OverlayPlan& plan, std::size_t y0, std::size_t y1, std::uint8_t* rows, DrawScratch& scratch) {
+    copy_rows_as_rgb(plan.photo, y0, y1, rows);
+    const std::size_t k0 = y0 / kBucketRows, k1 = (y1 - 1) / kBucketRows;
+    const std::uint32_t* first = plan.in_bucket.data() + plan.bucket_start[k0];
+    const std::uint32_t* last = plan.in_bucket.data() + plan.bucket_start[k0 + 1];
+    if (k1 > k0) {  // the strokes of several buckets, once each, in drawing order
+        scratch.strokes.assign(first, plan.in_bucket.data() + plan.bucket_start[k1 + 1]);
+        std::sort(scratch.strokes.begin(), scratch.strokes.end());
+        scratch.strokes.erase(std::unique(scratch.strokes.begin(), scratch.strokes.end()), scratch.strokes.end());
+        first = scratch.strokes.data();
+        last = first + scratch.strokes.size();
+    }
+    for (const std::uint32_t* i = first; i != last; ++i) {
+        const Stroke& s = plan.strokes[*i];
+        if (static_cast<std::size_t>(s.first_row) < y1 && static_cast<std::size_t>(s.last_row) >= y0)
+            draw_stroke(s, plan, y0, y1, rows, scratch);
+    }
 }
 
 // The mesh's edges, each once and sorted, and its constrained edges apart (drawn in their own
@@ -164,11 +179,8 @@ Status collect_overlay_edges(const PolygonMesh& mesh, std::vector<Edge>& edges, 
     return Status::success();
 }
 
-}  // namespace
-
-Status render_overlay(const ImageView& photo, const PolygonMesh& mesh, const OverlayOptions& options,
-                      Image& out) {
-    out = Image{};
+// The checks of render_overlay and write_overlay_png, then their OverlayPlan.
+Status plan_overlay(const ImageView& photo, const PolygonMesh& mesh, const OverlayOptions& options, OverlayPlan& plan) {
     Status st = check_view(photo, Limits{}, "photo");
     if (!st) return st;
     if (!std::isfinite(options.line_width_px) || !(options.line_width_px > 0) ||
@@ -181,34 +193,81 @@ Status render_overlay(const ImageView& photo, const PolygonMesh& mesh, const Ove
     if (!st) return st;
     // The strokes in drawing order: the other edges, then the constrained ones over them.
     const double hw = 0.5 * options.line_width_px;
-    std::vector<Stroke> strokes;
-    strokes.reserve(edges.size());
+    plan.strokes.reserve(edges.size());
     for (const Edge& e : edges)
         if (!std::binary_search(constrained.begin(), constrained.end(), e))
-            strokes.push_back(make_stroke(mesh.vertices[e.first], mesh.vertices[e.second], hw, options.color, photo.height));
+            plan.strokes.push_back(make_stroke(mesh.vertices[e.first], mesh.vertices[e.second], hw, options.color, photo.height));
     for (const Edge& e : constrained) {
         const Vec2 a = mesh.vertices[e.first], b = mesh.vertices[e.second];
         if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y))
             return bad("overlay: a constrained edge has a NaN or infinite vertex");
-        strokes.push_back(make_stroke(a, b, hw, options.constrained_color, photo.height));
+        plan.strokes.push_back(make_stroke(a, b, hw, options.constrained_color, photo.height));
     }
+    // The strokes of each bucket, in drawing order (a counting sort by bucket, stable).
+    const std::size_t buckets = static_cast<std::size_t>((photo.height + kBucketRows - 1) / kBucketRows);
+    plan.bucket_start.assign(buckets + 1, 0);
+    for (const Stroke& s : plan.strokes)
+        if (s.first_row <= s.last_row)
+            for (std::int32_t k = s.first_row / kBucketRows; k <= s.last_row / kBucketRows; ++k) ++plan.bucket_start[k + 1];
+    for (std::size_t k = 0; k < buckets; ++k) plan.bucket_start[k + 1] += plan.bucket_start[k];
+    plan.in_bucket.resize(plan.bucket_start.back());
+    std::vector<std::size_t> fill(plan.bucket_start.begin(), plan.bucket_start.end() - 1);
+    for (std::size_t i = 0; i < plan.strokes.size(); ++i)
+        if (plan.strokes[i].first_row <= plan.strokes[i].last_row)
+            for (std::int32_t k = plan.strokes[i].first_row / kBucketRows; k <= plan.strokes[i].last_row / kBucketRows; ++k)
+                plan.in_bucket[fill[k]++] = static_cast<std::uint32_t>(i);
+    plan.opacity = options.opacity;
     // An 8-bit photo is read in place: a converted copy (to_u8) only for 16-bit and float
     // samples, so the usual run holds no second copy of the photo next to the overlay.
-    Image converted;
-    ImageView src = photo;
+    plan.photo = photo;
     if (photo.type != SampleType::u8) {
-        st = to_u8(photo, converted);
+        st = to_u8(photo, plan.converted);
         if (!st) return st;
-        src = converted.view();
+        plan.photo = plan.converted.view();
     }
+    return Status::success();
+}
+
+}  // namespace
+
+Status render_overlay(const ImageView& photo, const PolygonMesh& mesh, const OverlayOptions& options,
+                      Image& out) {
+    out = Image{};
+    OverlayPlan plan;
+    Status st = plan_overlay(photo, mesh, options, plan);
+    if (!st) return st;
     // Drawn on a local canvas and moved into `out` only when it is complete: on error `out`
-    // stays empty.
+    // stays empty. On one thread the image is one band (no stroke rasterised twice), on more
+    // the buckets are the bands.
     Image canvas;
     st = canvas.resize(photo.width, photo.height, 3, SampleType::u8);
     if (!st) return st;
-    draw_over_photo(src, strokes, options.opacity, options.threads, canvas);
+    const std::size_t h = static_cast<std::size_t>(photo.height);
+    const std::size_t band_rows = options.threads > 1 ? static_cast<std::size_t>(kBucketRows) : h;
+    const std::size_t bands = (h + band_rows - 1) / band_rows;
+    std::vector<DrawScratch> scratch(detail::worker_count(options.threads, bands));
+    const std::size_t row_bytes = static_cast<std::size_t>(photo.width) * 3;
+    detail::parallel_for(options.threads, bands, [&](std::size_t b, std::size_t worker) {
+        const std::size_t y0 = b * band_rows, y1 = std::min(y0 + band_rows, h);
+        draw_rows(plan, y0, y1, canvas.u8_data() + y0 * row_bytes, scratch[worker]);
+    });
     out = std::move(canvas);
     return Status::success();
+}
+
+Status write_overlay_png(const ImageView& photo, const PolygonMesh& mesh, const OverlayOptions& options,
+                         const std::string& path, const PngOptions& png) {
+    OverlayPlan plan;
+    const Status st = plan_overlay(photo, mesh, options, plan);
+    if (!st) return st;
+    return write_png_rows(
+        photo.width, photo.height, 3,
+        [&plan](std::int32_t y0, std::int32_t y1, std::uint8_t* rows) {
+            DrawScratch scratch;  // the calling encoder thread's, for this band
+            draw_rows(plan, static_cast<std::size_t>(y0), static_cast<std::size_t>(y1), rows, scratch);
+            return Status::success();
+        },
+        path, png);
 }
 
 }  // namespace ccm
