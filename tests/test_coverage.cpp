@@ -188,6 +188,44 @@ TEST_CASE("coverage: polygon_pixel_areas with a reused workspace gives the same 
     CHECK(compared > 150);  // most of them reach into the image
 }
 
+// The overlay draws its PNG band by band with only each band's rows of a stroke rasterised: the
+// entries must be the whole rasterisation's in those rows, bit for bit and in order, for any
+// range, also one above, below or across the polygon, and for polygons reaching out of the image.
+TEST_CASE("coverage: polygon_pixel_areas_in_rows gives the whole call's entries of those rows", "[coverage]") {
+    SplitMix64 rng(20261225);
+    const int w = 24, h = 40;
+    PixelAreaWorkspace workspace;
+    int compared = 0;
+    for (int it = 0; it < 2000; ++it) {
+        const int n = 3 + static_cast<int>(rng.below(12));
+        const Vec2 centre{rng.uniform(-8, w + 8), rng.uniform(-8, h + 8)};
+        const double snap = (it % 4 == 0) ? 1.0 : (it % 4 == 1) ? 0.5 : 0.0;
+        std::vector<Vec2> poly =
+            ccm::testing::random_star_polygon(rng, centre, 0.3, it % 3 == 0 ? 25.0 : 9.0, n, it % 2 == 0, snap);
+        if (it % 7 == 3) std::reverse(poly.begin(), poly.end());  // negatively oriented
+        std::vector<PixelArea> whole;
+        REQUIRE(polygon_pixel_areas(poly.data(), poly.size(), w, h, workspace, whole).ok());
+        const int y0 = static_cast<int>(rng.below(h + 4)) - 2;
+        const int y1 = y0 + static_cast<int>(rng.below(h / 2));
+        std::vector<PixelArea> expected, rows;
+        for (const PixelArea& a : whole)
+            if (static_cast<int>(a.pixel / w) >= y0 && static_cast<int>(a.pixel / w) < y1) expected.push_back(a);
+        REQUIRE(polygon_pixel_areas_in_rows(poly.data(), poly.size(), w, h, y0, y1, workspace, rows).ok());
+        INFO("polygon " << it << ", rows " << y0 << " .. " << y1);
+        REQUIRE(rows.size() == expected.size());
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            CHECK(rows[i].pixel == expected[i].pixel);
+            CHECK(std::memcmp(&rows[i].area, &expected[i].area, sizeof(double)) == 0);
+        }
+        compared += expected.empty() ? 0 : 1;
+    }
+    CHECK(compared > 400);  // 593 of the 2000 ranges meet their polygon
+    std::vector<PixelArea> none;
+    const std::vector<Vec2> far{{0, 0}, {std::numeric_limits<double>::infinity(), 0}, {0, 5}};
+    CHECK(polygon_pixel_areas_in_rows(far.data(), far.size(), w, h, 0, h, workspace, none).code ==
+          StatusCode::invalid_argument);
+}
+
 TEST_CASE("coverage: random meshes tile exactly and match the oracle", "[coverage]") {
     const GridFaces kinds[] = {GridFaces::quads, GridFaces::triangles, GridFaces::hexagons, GridFaces::mixed};
     const double snaps[] = {0.0, 1.0, 0.5, 0.125};

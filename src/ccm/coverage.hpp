@@ -251,8 +251,8 @@ public:
     PixelAreaWorkspace& operator=(PixelAreaWorkspace&&) noexcept;
 
 private:
-    friend Status polygon_pixel_areas(const Vec2*, std::size_t, std::int32_t, std::int32_t,
-                                      PixelAreaWorkspace&, std::vector<PixelArea>&);
+    friend Status polygon_pixel_areas_in_rows(const Vec2*, std::size_t, std::int32_t, std::int32_t, std::int32_t,
+                                              std::int32_t, PixelAreaWorkspace&, std::vector<PixelArea>&);
     friend class PolygonMoments;
     struct Buffers;
     std::unique_ptr<Buffers> buffers_;
@@ -261,6 +261,13 @@ private:
 /// areas in the same order.
 Status polygon_pixel_areas(const Vec2* polygon, std::size_t n, std::int32_t width, std::int32_t height,
                            PixelAreaWorkspace& workspace, std::vector<PixelArea>& out);
+/// polygon_pixel_areas' entries in the rows [first_row, end_row) only, the same areas in the same
+/// order: each row of the rasterisation is computed from the edges that cross it alone, so only
+/// those rows are computed. For a caller that draws a picture band by band (the overlay's PNG),
+/// which so rasterises each row of a polygon once.
+Status polygon_pixel_areas_in_rows(const Vec2* polygon, std::size_t n, std::int32_t width, std::int32_t height,
+                                   std::int32_t first_row, std::int32_t end_row, PixelAreaWorkspace& workspace,
+                                   std::vector<PixelArea>& out);
 
 /// Exact moments of polygons over an image, for costs of candidate faces (the error objective,
 /// docs/error-mesh.md): for a simple polygon P with a = Area(B_p ∩ P), the sums Σa, Σa·I_c and

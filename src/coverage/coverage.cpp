@@ -517,6 +517,11 @@ PixelAreaWorkspace::Buffers& PixelAreaWorkspace::Buffers::of(PixelAreaWorkspace&
 
 bool PixelAreaWorkspace::Buffers::sweep(const Vec2* pts, std::size_t n, std::int32_t width, std::int32_t height,
                                         double& sign) {
+    return sweep_rows(pts, n, width, height, 0, height, sign);
+}
+
+bool PixelAreaWorkspace::Buffers::sweep_rows(const Vec2* pts, std::size_t n, std::int32_t width, std::int32_t height,
+                                             std::int32_t row0, std::int32_t row1, double& sign) {
     if (!raster::inside_rect(pts, n, width, height)) {
         raster::clip_to_rect(pts, n, width, height, clipped, clip_tmp);
         pts = clipped.data();
@@ -526,7 +531,7 @@ bool PixelAreaWorkspace::Buffers::sweep(const Vec2* pts, std::size_t n, std::int
     sign = twice_signed_area(pts, n) < 0 ? -1.0 : 1.0;
     cells.clear();
     runs.clear();
-    raster::rasterize_polygon(pts, n, raster, cells, runs);
+    raster::rasterize_polygon_rows(pts, n, row0, row1, raster, cells, runs);
     return true;
 }
 
@@ -538,13 +543,19 @@ Status polygon_pixel_areas(const std::vector<Vec2>& polygon, std::int32_t width,
 
 Status polygon_pixel_areas(const Vec2* polygon, std::size_t n, std::int32_t width, std::int32_t height,
                            PixelAreaWorkspace& workspace, std::vector<PixelArea>& out) {
+    return polygon_pixel_areas_in_rows(polygon, n, width, height, 0, height, workspace, out);
+}
+
+Status polygon_pixel_areas_in_rows(const Vec2* polygon, std::size_t n, std::int32_t width, std::int32_t height,
+                                   std::int32_t first_row, std::int32_t end_row, PixelAreaWorkspace& workspace,
+                                   std::vector<PixelArea>& out) {
     if (n < 3) return bad("polygon_pixel_areas: fewer than 3 points");
     if (width <= 0 || height <= 0) return bad("polygon_pixel_areas: empty image");
     if (!raster::points_usable(polygon, n))
         return bad("polygon_pixel_areas: a point is NaN, infinite or absurdly far away");
     PixelAreaWorkspace::Buffers& ws = PixelAreaWorkspace::Buffers::of(workspace);
     double sign = 1.0;
-    if (!ws.sweep(polygon, n, width, height, sign)) return Status::success();
+    if (!ws.sweep_rows(polygon, n, width, height, first_row, end_row, sign)) return Status::success();
     for (const raster::Run& r : ws.runs) {
         if (r.y < 0 || r.y >= height) continue;
         for (std::int32_t x = std::max(r.x0, 0); x < std::min(r.x1, width); ++x)

@@ -66,6 +66,13 @@ public:
     bool done() const { return !(r_ < last_row_); }
     /// The global row the next next_row() sweeps.
     std::int32_t row() const { return oy_ + static_cast<std::int32_t>(r_); }
+    /// Skips ahead to global row `y` when it is below row(): a row's cells come from the edges
+    /// that cross it alone (its own pieces and running cover), so the rows swept after the
+    /// skip give the bits they give in a sweep from the top.
+    void skip_to(std::int32_t y) {
+        const double r = static_cast<double>(y) - static_cast<double>(oy_);
+        if (r > r_) r_ = r;
+    }
     /// That row's boundary cells with non-negligible area into `cells`, its runs of whole cells
     /// into `runs` (both appended, left to right); `pieces` is scratch. Pre: !done().
     void next_row(std::vector<Record>& pieces, std::vector<Cell>& cells, std::vector<Run>& runs);
@@ -94,6 +101,10 @@ inline constexpr double kNegligibleArea = 1e-14;
 /// the caller clips to its image (with vertices inside [0, W] x [0, H] every cell is inside).
 void rasterize_polygon(const Vec2* pts, std::size_t n, Scratch& scratch, std::vector<Cell>& cells,
                        std::vector<Run>& runs);
+/// rasterize_polygon's cells and runs of the global rows [row0, row1) only, the same bits: only
+/// those rows are swept (PolygonSweep::skip_to).
+void rasterize_polygon_rows(const Vec2* pts, std::size_t n, std::int32_t row0, std::int32_t row1, Scratch& scratch,
+                            std::vector<Cell>& cells, std::vector<Run>& runs);
 
 /// Farther than this from the origin, a point is refused by the callers of rasterize_polygon
 /// (polygon_pixel_areas, PolygonMoments::add): beyond any image ccm takes, and far enough that
@@ -132,6 +143,9 @@ struct PixelAreaWorkspace::Buffers {
     /// sign of the rasterised polygon's area. False, with nothing rasterised, when fewer than 3
     /// points are left.
     bool sweep(const Vec2* pts, std::size_t n, std::int32_t width, std::int32_t height, double& sign);
+    /// sweep's cells and runs of the rows [row0, row1) only.
+    bool sweep_rows(const Vec2* pts, std::size_t n, std::int32_t width, std::int32_t height, std::int32_t row0,
+                    std::int32_t row1, double& sign);
 };
 
 }  // namespace ccm

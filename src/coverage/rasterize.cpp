@@ -283,6 +283,13 @@ void rasterize_polygon(const Vec2* pts, std::size_t n, Scratch& scratch, std::ve
     while (!scratch.sweep.done()) scratch.sweep.next_row(scratch.row, cells, runs);
 }
 
+void rasterize_polygon_rows(const Vec2* pts, std::size_t n, std::int32_t row0, std::int32_t row1, Scratch& scratch,
+                            std::vector<Cell>& cells, std::vector<Run>& runs) {
+    if (!scratch.sweep.start(pts, n)) return;
+    scratch.sweep.skip_to(row0);
+    while (!scratch.sweep.done() && scratch.sweep.row() < row1) scratch.sweep.next_row(scratch.row, cells, runs);
+}
+
 bool points_usable(const Vec2* pts, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) {
         const Vec2 p = pts[i];

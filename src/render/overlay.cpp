@@ -63,8 +63,8 @@ Stroke make_stroke(Vec2 a, Vec2 b, double half_width, Rgb8 colour, std::int32_t 
 // only its own rows: every pixel then sees the same strokes in the same order with the same
 // areas as when one thread draws the whole image as one band, so the bytes depend neither on
 // the bands (render_overlay's of kBucketRows rows, the PNG encoder's of write_overlay_png) nor
-// on the thread count. A stroke that crosses into the next band is rasterised once more there:
-// with 128 rows, 7 % of aloe's strokes are.
+// on the thread count. A stroke that crosses into the next band is set up once more there, but
+// each band rasterises only its own rows of it (polygon_pixel_areas_in_rows).
 constexpr std::int32_t kBucketRows = 128;
 
 // What render_overlay and write_overlay_png draw: the 8-bit photo, the strokes in drawing order
@@ -90,22 +90,23 @@ struct alignas(64) DrawScratch {
 };
 
 // Blends the stroke into rows y0 .. y1-1 of the picture, held at `rows` (3 bytes a pixel,
-// tightly packed), with alpha = opacity times the exact area of the rectangle in the pixel. A
-// rectangle polygon_pixel_areas refuses (points absurdly far away) draws nothing.
+// tightly packed), with alpha = opacity times the exact area of the rectangle in the pixel: the
+// areas of those rows only (polygon_pixel_areas_in_rows), the ones a rasterisation of the whole
+// rectangle gives there. A rectangle polygon_pixel_areas refuses (points absurdly far away)
+// draws nothing.
 void draw_stroke(const Stroke& s, const OverlayPlan& plan, std::size_t y0, std::size_t y1, std::uint8_t* rows,
                  DrawScratch& scratch) {
-    const std::size_t w = static_cast<std::size_t>(plan.photo.width);
-    const std::size_t p0 = y0 * w, p1 = y1 * w;
+    const std::size_t p0 = y0 * static_cast<std::size_t>(plan.photo.width);
     std::vector<PixelArea>& areas = scratch.areas;
     areas.clear();
-    if (!polygon_pixel_areas(s.rect.data(), s.rect.size(), plan.photo.width, plan.photo.height, scratch.workspace,
-                             areas)
+    if (!polygon_pixel_areas_in_rows(s.rect.data(), s.rect.size(), plan.photo.width, plan.photo.height,
+                                     static_cast<std::int32_t>(y0), static_cast<std::int32_t>(y1), scratch.workspace,
+                                     areas)
              .ok())
         return;
     const double rgb[3] = {static_cast<double>(s.colour.r), static_cast<double>(s.colour.g),
                            static_cast<double>(s.colour.b)};
     for (const PixelArea& pa : areas) {
-        if (pa.pixel < p0 || pa.pixel >= p1) continue;
         const double alpha = plan.opacity * std::min(1.0, std::fabs(pa.area));
         std::uint8_t* q = rows + (static_cast<std::size_t>(pa.pixel) - p0) * 3;
         for (int c = 0; c < 3; ++c)
