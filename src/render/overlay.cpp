@@ -238,14 +238,13 @@ Status render_overlay(const ImageView& photo, const PolygonMesh& mesh, const Ove
     Status st = plan_overlay(photo, mesh, options, plan);
     if (!st) return st;
     // Drawn on a local canvas and moved into `out` only when it is complete: on error `out`
-    // stays empty. On one thread the image is one band (no stroke rasterised twice), on more
-    // the buckets are the bands.
+    // stays empty. The bands are the buckets, on any number of threads.
     Image canvas;
     st = canvas.resize(photo.width, photo.height, 3, SampleType::u8);
     if (!st) return st;
     const std::size_t h = static_cast<std::size_t>(photo.height);
-    const std::size_t band_rows = options.threads > 1 ? static_cast<std::size_t>(kBucketRows) : h;
-    const std::size_t bands = (h + band_rows - 1) / band_rows;
+    const std::size_t band_rows = static_cast<std::size_t>(kBucketRows);
+    const std::size_t bands = plan.bucket_start.size() - 1;
     std::vector<DrawScratch> scratch(detail::worker_count(options.threads, bands));
     const std::size_t row_bytes = static_cast<std::size_t>(photo.width) * 3;
     detail::parallel_for(options.threads, bands, [&](std::size_t b, std::size_t worker) {
